@@ -1,0 +1,613 @@
+/* ----------------------------------------------------------------------
+   gran/hooke/cohesive: Hookean spring with a normal dashpot that reaches
+   `range` beyond contact (the attraction) and a viscous shear friction
+   capped by Coulomb's mu |F_n| (Matthey and Hansen 1998).  No contact
+   history.  Force law: doc/pair_gran_hooke_cohesive.rst.
+------------------------------------------------------------------------- */
+
+#include "pair_gran_hooke_cohesive.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+
+namespace {
+struct Vec3 {
+  double x, y, z;
+};
+
+// the five pair_coeff keywords, in the order restart files and data files store them
+const char *const KEYWORDS[] = {"kn", "gamman", "range", "gammas", "mu"};
+constexpr int NKEYS = 5;
+
+// pairs closer than this fraction of R_i + R_j have no defined normal
+constexpr double COINCIDENT = 1.0e-10;
+
+/* force of one active pair on atom i; shared by the kernel and single()
+   fn: normal force (positive pushes i away from j), ft: shear force,
+   pdash/pfric: power dissipated by the dashpot and by the shear friction */
+template <int DASHPOT, int FRICTION> struct Contact {
+  double fn, ft[3], pdash, pfric;
+
+  inline Contact(const PairGranHookeCohesive::Param &p, const double n[3], double delta,
+                 const double dv[3], const double wsum[3])
+  {
+    fn = -p.kn * delta;
+    double vn = 0.0;
+    if (DASHPOT || FRICTION) vn = dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2];
+    pdash = pfric = 0.0;
+    if (DASHPOT) {
+      fn -= p.gamman * vn;
+      pdash = p.gamman * vn * vn;
+    }
+    ft[0] = ft[1] = ft[2] = 0.0;
+    if (FRICTION) {
+      // sliding velocity at the contact point: dv - vn n - (R_i w_i + R_j w_j) x n
+      const double vt0 = dv[0] - vn * n[0] - (wsum[1] * n[2] - wsum[2] * n[1]);
+      const double vt1 = dv[1] - vn * n[1] - (wsum[2] * n[0] - wsum[0] * n[2]);
+      const double vt2 = dv[2] - vn * n[2] - (wsum[0] * n[1] - wsum[1] * n[0]);
+      const double vtsq = vt0 * vt0 + vt1 * vt1 + vt2 * vt2;
+      if (vtsq > 0.0) {
+        const double vt = sqrt(vtsq);
+        const double fmag = fmin(p.gammas * vt, p.mu * fabs(fn));
+        const double scale = -fmag / vt;
+        ft[0] = scale * vt0;
+        ft[1] = scale * vt1;
+        ft[2] = scale * vt2;
+        pfric = fmag * vt;
+      }
+    }
+  }
+};
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+PairGranHookeCohesive::PairGranHookeCohesive(LAMMPS *lmp) : Pair(lmp)
+{
+  single_enable = 1;
+  restartinfo = 1;
+  writedata = 1;
+  finitecutflag = 1;
+  no_virial_fdotr_compute = 0;
+  comm_forward = comm_reverse = 0;
+
+  nextra = NSTATS;
+  pvector = new double[nextra];
+  for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
+  single_extra = 5;
+  svector = new double[single_extra];
+
+  kn = gamman = range = gammas = mu = nullptr;
+  maxrad = nullptr;
+  params = nullptr;
+  overlap_warn = 0.25;
+  overlap_warned = 0;
+  dashpot_on = attract_on = friction_on = 0;
+  for (auto &k : kernel) k = nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairGranHookeCohesive::~PairGranHookeCohesive()
+{
+  delete[] pvector;
+  delete[] svector;
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(kn);
+    memory->destroy(gamman);
+    memory->destroy(range);
+    memory->destroy(gammas);
+    memory->destroy(mu);
+    memory->destroy(maxrad);
+  }
+  memory->destroy(params);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::allocate()
+{
+  allocated = 1;
+  const int np1 = atom->ntypes + 1;
+  memory->create(setflag, np1, np1, "pair:setflag");
+  memory->create(cutsq, np1, np1, "pair:cutsq");
+  memory->create(kn, np1, np1, "pair:kn");
+  memory->create(gamman, np1, np1, "pair:gamman");
+  memory->create(range, np1, np1, "pair:range");
+  memory->create(gammas, np1, np1, "pair:gammas");
+  memory->create(mu, np1, np1, "pair:mu");
+  memory->create(maxrad, np1, "pair:maxrad");
+  for (int i = 0; i < np1; i++) {
+    maxrad[i] = 0.0;
+    for (int j = 0; j < np1; j++) {
+      setflag[i][j] = 0;
+      kn[i][j] = gamman[i][j] = range[i][j] = gammas[i][j] = mu[i][j] = 0.0;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_style gran/hooke/cohesive [overlap/warn fraction]
+------------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "overlap/warn") {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "Pair style gran/hooke/cohesive: keyword overlap/warn needs a value");
+      if (!utils::is_double(arg[iarg + 1]))
+        error->all(FLERR, "Pair style gran/hooke/cohesive: overlap/warn value {} is not a number",
+                   arg[iarg + 1]);
+      overlap_warn = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (overlap_warn <= 0.0)
+        error->all(FLERR, "Pair style gran/hooke/cohesive: overlap/warn must be > 0, got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Pair style gran/hooke/cohesive: unknown keyword {}", key);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J kn value [gamman value] [range value] [gammas value] [mu value]
+------------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::coeff(int narg, char **arg)
+{
+  if (narg < 2)
+    error->all(FLERR, "Incorrect args for pair coefficients: pair_coeff I J kn value [keyword value ...]");
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  double value[NKEYS] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  bool given[NKEYS] = {false, false, false, false, false};
+  for (int iarg = 2; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    int k = 0;
+    while (k < NKEYS && key != KEYWORDS[k]) k++;
+    if (k == NKEYS)
+      error->all(FLERR, "Pair gran/hooke/cohesive: unknown pair_coeff keyword {} "
+                 "(expected kn, gamman, range, gammas or mu)", key);
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff keyword {} needs a value", key);
+    const char *text = arg[iarg + 1];
+    if (!utils::is_double(text))
+      error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff {} value {} is not a number", key, text);
+    value[k] = utils::numeric(FLERR, text, false, lmp);
+    if (!std::isfinite(value[k]) || value[k] < 0.0)
+      error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff {} must be >= 0, got {}", key, text);
+    given[k] = true;
+  }
+  if (!given[0]) error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff requires keyword kn");
+  if (value[0] <= 0.0)
+    error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff kn must be > 0, got {}", value[0]);
+  if ((value[3] > 0.0) != (value[4] > 0.0) && comm->me == 0)
+    error->warning(FLERR, "Pair gran/hooke/cohesive: shear friction needs both gammas and mu; "
+                   "with gammas {} and mu {} types {} {} have none", value[3], value[4], arg[0], arg[1]);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      kn[i][j] = value[0];
+      gamman[i][j] = value[1];
+      range[i][j] = value[2];
+      gammas[i][j] = value[3];
+      mu[i][j] = value[4];
+      setflag[i][j] = 1;
+      count++;
+    }
+  }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients: no type pair in {} {}", arg[0], arg[1]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::init_style()
+{
+  if (!atom->radius_flag)
+    error->all(FLERR, "Pair gran/hooke/cohesive requires per-atom radius (atom_style sphere)");
+
+  // a plain (not size-based) half list: its cutoff per type pair covers
+  // max(R_i) + max(R_j) + range, so pairs closing in from beyond the skin
+  // within the attraction range are found as well
+  neighbor->add_request(this);
+
+  const int ntypes = atom->ntypes;
+  double *local = new double[ntypes + 1];
+  for (int i = 0; i <= ntypes; i++) local[i] = 0.0;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) local[type[i]] = MAX(local[type[i]], radius[i]);
+  MPI_Allreduce(local, maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  delete[] local;
+
+  overlap_warned = 0;
+}
+
+/* ----------------------------------------------------------------------
+   pairs never set by pair_coeff take geometric means of the I I and J J
+   values: a term off for either type is off for the pair
+------------------------------------------------------------------------- */
+
+double PairGranHookeCohesive::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) {
+    kn[i][j] = sqrt(kn[i][i] * kn[j][j]);
+    gamman[i][j] = sqrt(gamman[i][i] * gamman[j][j]);
+    range[i][j] = sqrt(range[i][i] * range[j][j]);
+    gammas[i][j] = sqrt(gammas[i][i] * gammas[j][j]);
+    mu[i][j] = sqrt(mu[i][i] * mu[j][j]);
+  }
+  kn[j][i] = kn[i][j];
+  gamman[j][i] = gamman[i][j];
+  range[j][i] = range[i][j];
+  gammas[j][i] = gammas[i][j];
+  mu[j][i] = mu[i][j];
+
+  const int np1 = atom->ntypes + 1;
+  if (i == 1 && j == 1) {
+    memory->destroy(params);
+    memory->create(params, np1 * np1, "pair:params");
+    for (int k = 0; k < np1 * np1; k++) params[k] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  }
+  params[i * np1 + j] = params[j * np1 + i] = {kn[i][j], gamman[i][j], range[i][j], gammas[i][j], mu[i][j]};
+
+  if (i == atom->ntypes && j == i) choose_terms();    // the last of Pair::init()'s calls
+  return maxrad[i] + maxrad[j] + range[i][j];
+}
+
+/* ----------------------------------------------------------------------
+   a term no type pair uses is not simulated: pick the kernel without it
+------------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::choose_terms()
+{
+  const int np1 = atom->ntypes + 1;
+  dashpot_on = attract_on = friction_on = 0;
+  for (int k = 0; k < np1 * np1; k++) {
+    const Param &p = params[k];
+    if (p.gamman > 0.0) dashpot_on = 1;
+    if (p.range > 0.0) attract_on = 1;
+    if (p.gammas > 0.0 && p.mu > 0.0) friction_on = 1;
+  }
+
+  if (friction_on && (!atom->omega_flag || !atom->torque_flag))
+    error->all(FLERR, "Pair gran/hooke/cohesive with shear friction (gammas and mu) requires "
+               "per-atom omega and torque (atom_style sphere)");
+  if ((dashpot_on || friction_on) && !comm->ghost_velocity)
+    error->all(FLERR, "Pair gran/hooke/cohesive with gamman or gammas requires ghost atoms to "
+               "store velocities: use comm_modify vel yes");
+  pick_kernels();
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <int DASHPOT, int ATTRACT, int FRICTION>
+void PairGranHookeCohesive::set_kernels()
+{
+  kernel[0] = &PairGranHookeCohesive::eval<DASHPOT, ATTRACT, FRICTION, 0, 0>;
+  kernel[1] = &PairGranHookeCohesive::eval<DASHPOT, ATTRACT, FRICTION, 0, 1>;
+  kernel[2] = &PairGranHookeCohesive::eval<DASHPOT, ATTRACT, FRICTION, 1, 0>;
+  kernel[3] = &PairGranHookeCohesive::eval<DASHPOT, ATTRACT, FRICTION, 1, 1>;
+}
+
+void PairGranHookeCohesive::pick_kernels()
+{
+  switch (dashpot_on * 4 + attract_on * 2 + friction_on) {
+    case 0: set_kernels<0, 0, 0>(); break;
+    case 1: set_kernels<0, 0, 1>(); break;
+    case 2: set_kernels<0, 1, 0>(); break;
+    case 3: set_kernels<0, 1, 1>(); break;
+    case 4: set_kernels<1, 0, 0>(); break;
+    case 5: set_kernels<1, 0, 1>(); break;
+    case 6: set_kernels<1, 1, 0>(); break;
+    default: set_kernels<1, 1, 1>(); break;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  const int index = (evflag ? 2 : 0) + (force->newton_pair ? 1 : 0);
+  (this->*kernel[index])();
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   the force kernel; terms that are off compile away with their memory traffic
+------------------------------------------------------------------------- */
+
+template <int DASHPOT, int ATTRACT, int FRICTION, int EVFLAG, int NEWTON_PAIR>
+void PairGranHookeCohesive::eval()
+{
+  constexpr int VEL = DASHPOT || FRICTION;
+  const auto *_noalias const x = (Vec3 *) atom->x[0];
+  const auto *_noalias const v = VEL ? (Vec3 *) atom->v[0] : nullptr;
+  const auto *_noalias const omega = FRICTION ? (Vec3 *) atom->omega[0] : nullptr;
+  auto *_noalias const f = (Vec3 *) atom->f[0];
+  auto *_noalias const torque = FRICTION ? (Vec3 *) atom->torque[0] : nullptr;
+  const double *_noalias const radius = atom->radius;
+  const int *_noalias const type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int np1 = atom->ntypes + 1;
+  const double warn = overlap_warn;
+
+  const int inum = list->inum;
+  const int *_noalias const ilist = list->ilist;
+  const int *_noalias const numneigh = list->numneigh;
+  int **const firstneigh = list->firstneigh;
+
+  const bool stats = EVFLAG && eflag_global;
+  double tally[NSTATS] = {0.0, 0.0, 0.0, 0.0, 0.0};
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double xi = x[i].x, yi = x[i].y, zi = x[i].z;
+    const double radi = radius[i];
+    const Param *_noalias const prow = params + type[i] * np1;
+    const int *_noalias const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, txi = 0.0, tyi = 0.0, tzi = 0.0;
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double delx = xi - x[j].x;
+      const double dely = yi - x[j].y;
+      const double delz = zi - x[j].z;
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double radj = radius[j];
+      const double radsum = radi + radj;
+      const Param &p = prow[type[j]];
+      const double reach = ATTRACT ? radsum + p.range : radsum;
+      if (rsq >= reach * reach) continue;
+
+      if (rsq <= COINCIDENT * COINCIDENT * radsum * radsum) coincident(i, j);
+      const double r = sqrt(rsq);
+      const double rinv = 1.0 / r;
+      const double n[3] = {delx * rinv, dely * rinv, delz * rinv};
+      const double delta = r - radsum;
+      if (delta < -warn * radsum) check_overlap(i, j, delta, radsum);
+
+      double dv[3] = {0.0, 0.0, 0.0}, wsum[3] = {0.0, 0.0, 0.0};
+      if (VEL) {
+        dv[0] = v[i].x - v[j].x;
+        dv[1] = v[i].y - v[j].y;
+        dv[2] = v[i].z - v[j].z;
+      }
+      if (FRICTION) {
+        wsum[0] = radi * omega[i].x + radj * omega[j].x;
+        wsum[1] = radi * omega[i].y + radj * omega[j].y;
+        wsum[2] = radi * omega[i].z + radj * omega[j].z;
+      }
+      const Contact<DASHPOT, FRICTION> c(p, n, delta, dv, wsum);
+
+      const double fx = c.fn * n[0] + c.ft[0];
+      const double fy = c.fn * n[1] + c.ft[1];
+      const double fz = c.fn * n[2] + c.ft[2];
+      fxi += fx;
+      fyi += fy;
+      fzi += fz;
+      const bool jown = NEWTON_PAIR || j < nlocal;
+      if (jown) {
+        f[j].x -= fx;
+        f[j].y -= fy;
+        f[j].z -= fz;
+      }
+
+      if (FRICTION) {
+        // torque on i: -(R_i + delta/2) n x F_t; on j: -(R_j + delta/2) n x F_t
+        const double cx = n[1] * c.ft[2] - n[2] * c.ft[1];
+        const double cy = n[2] * c.ft[0] - n[0] * c.ft[2];
+        const double cz = n[0] * c.ft[1] - n[1] * c.ft[0];
+        const double li = radi + 0.5 * delta;
+        txi -= li * cx;
+        tyi -= li * cy;
+        tzi -= li * cz;
+        if (jown) {
+          const double lj = radj + 0.5 * delta;
+          torque[j].x -= lj * cx;
+          torque[j].y -= lj * cy;
+          torque[j].z -= lj * cz;
+        }
+      }
+
+      if (EVFLAG) {
+        const double evdwl = eflag_either ? 0.5 * p.kn * (delta * delta - p.range * p.range) : 0.0;
+        ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+        if (stats) {
+          const double w = jown ? 1.0 : 0.5;    // a pair shared with another rank counts half
+          tally[NPAIRS] += w;
+          if (delta > 0.0) tally[NATTRACT] += w;
+          tally[MAXOVERLAP] = fmax(tally[MAXOVERLAP], -delta);
+          tally[PDASHPOT] += w * c.pdash;
+          tally[PFRICTION] += w * c.pfric;
+        }
+      }
+    }
+
+    f[i].x += fxi;
+    f[i].y += fyi;
+    f[i].z += fzi;
+    if (FRICTION) {
+      torque[i].x += txi;
+      torque[i].y += tyi;
+      torque[i].z += tzi;
+    }
+  }
+
+  if (stats) {
+    // compute pair sums pvector over ranks: the maximum goes to rank 0 alone
+    double maxall;
+    MPI_Allreduce(&tally[MAXOVERLAP], &maxall, 1, MPI_DOUBLE, MPI_MAX, world);
+    tally[MAXOVERLAP] = (comm->me == 0) ? maxall : 0.0;
+    for (int k = 0; k < NSTATS; k++) pvector[k] = tally[k];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::check_overlap(int i, int j, double delta, double radsum)
+{
+  if (overlap_warned) return;
+  overlap_warned = 1;
+  const double *xi = atom->x[i];
+  error->warning(FLERR, "Pair gran/hooke/cohesive: overlap {:.6g} of atoms {} and {} exceeds "
+                 "overlap/warn {} of R_i + R_j = {:.6g} at step {} near ({:.6g} {:.6g} {:.6g}); "
+                 "the load is more than the springs carry or dt is too large",
+                 -delta, atom->tag[i], atom->tag[j], overlap_warn, radsum, update->ntimestep,
+                 xi[0], xi[1], xi[2]);
+}
+
+void PairGranHookeCohesive::coincident(int i, int j)
+{
+  const double *xi = atom->x[i];
+  error->one(FLERR, "Pair gran/hooke/cohesive: atoms {} and {} coincide at step {} "
+             "(at {:.8g} {:.8g} {:.8g}): their normal is undefined",
+             atom->tag[i], atom->tag[j], update->ntimestep, xi[0], xi[1], xi[2]);
+}
+
+/* ----------------------------------------------------------------------
+   one pair for compute pair/local and compute group/group:
+   fforce * del is the normal force on i; svector holds
+   Fn, Ft_x, Ft_y, Ft_z, delta
+------------------------------------------------------------------------- */
+
+double PairGranHookeCohesive::single(int i, int j, int itype, int jtype, double rsq,
+                                     double /*factor_coul*/, double /*factor_lj*/, double &fforce)
+{
+  for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
+  fforce = 0.0;
+  const Param &p = params[itype * (atom->ntypes + 1) + jtype];
+  const double radi = atom->radius[i], radj = atom->radius[j];
+  const double radsum = radi + radj;
+  const double reach = radsum + p.range;
+  if (rsq >= reach * reach) return 0.0;
+  if (rsq <= COINCIDENT * COINCIDENT * radsum * radsum) coincident(i, j);
+
+  const double r = sqrt(rsq);
+  const double *xi = atom->x[i], *xj = atom->x[j];
+  const double n[3] = {(xi[0] - xj[0]) / r, (xi[1] - xj[1]) / r, (xi[2] - xj[2]) / r};
+  const double delta = r - radsum;
+  double dv[3] = {0.0, 0.0, 0.0}, wsum[3] = {0.0, 0.0, 0.0};
+  if (dashpot_on || friction_on)
+    for (int k = 0; k < 3; k++) dv[k] = atom->v[i][k] - atom->v[j][k];
+  if (friction_on)
+    for (int k = 0; k < 3; k++) wsum[k] = radi * atom->omega[i][k] + radj * atom->omega[j][k];
+  const Contact<1, 1> c(p, n, delta, dv, wsum);
+
+  fforce = c.fn / r;
+  svector[0] = c.fn;
+  svector[1] = c.ft[0];
+  svector[2] = c.ft[1];
+  svector[3] = c.ft[2];
+  svector[4] = delta;
+  return 0.5 * p.kn * (delta * delta - p.range * p.range);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        const double value[NKEYS] = {kn[i][j], gamman[i][j], range[i][j], gammas[i][j], mu[i][j]};
+        fwrite(value, sizeof(double), NKEYS, fp);
+      }
+    }
+}
+
+void PairGranHookeCohesive::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        double value[NKEYS];
+        if (me == 0) utils::sfread(FLERR, value, sizeof(double), NKEYS, fp, nullptr, error);
+        MPI_Bcast(value, NKEYS, MPI_DOUBLE, 0, world);
+        kn[i][j] = value[0];
+        gamman[i][j] = value[1];
+        range[i][j] = value[2];
+        gammas[i][j] = value[3];
+        mu[i][j] = value[4];
+      }
+    }
+}
+
+void PairGranHookeCohesive::write_restart_settings(FILE *fp)
+{
+  fwrite(&overlap_warn, sizeof(double), 1, fp);
+}
+
+void PairGranHookeCohesive::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) utils::sfread(FLERR, &overlap_warn, sizeof(double), 1, fp, nullptr, error);
+  MPI_Bcast(&overlap_warn, 1, MPI_DOUBLE, 0, world);
+}
+
+/* ----------------------------------------------------------------------
+   data files store the keywords, so read_data passes them back to coeff()
+------------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    fmt::print(fp, "{} kn {:.17g} gamman {:.17g} range {:.17g} gammas {:.17g} mu {:.17g}\n", i,
+               kn[i][i], gamman[i][i], range[i][i], gammas[i][i], mu[i][i]);
+}
+
+void PairGranHookeCohesive::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      fmt::print(fp, "{} {} kn {:.17g} gamman {:.17g} range {:.17g} gammas {:.17g} mu {:.17g}\n",
+                 i, j, kn[i][j], gamman[i][j], range[i][j], gammas[i][j], mu[i][j]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairGranHookeCohesive::extract(const char *str, int &dim)
+{
+  dim = 2;
+  for (int k = 0; k < NKEYS; k++)
+    if (strcmp(str, KEYWORDS[k]) == 0) {
+      double **const table[NKEYS] = {kn, gamman, range, gammas, mu};
+      return (void *) table[k];
+    }
+  return nullptr;
+}
+
+double PairGranHookeCohesive::memory_usage()
+{
+  const double np1 = atom->ntypes + 1;
+  return Pair::memory_usage() + np1 * np1 * (6.0 * sizeof(double) + sizeof(int) + sizeof(Param));
+}
