@@ -25,3 +25,4 @@ function(add_lammps_gtest name)
 endfunction()
 
 add_lammps_gtest(test_two_body)
+add_lammps_gtest(test_balance)

@@ -103,7 +103,7 @@ class Lammps {
 inline void two_particles(Lammps &L, int dim, double ri, double rj, const Vec &xi, const Vec &xj,
                           const std::string &newton = "on")
 {
-  L.cmds({"units lj", "atom_style sphere", "dimension " + std::to_string(dim),
+  L.cmds({"units lj", "atom_style sphere", "atom_modify map array", "dimension " + std::to_string(dim),
           "boundary f f " + std::string(dim == 2 ? "p" : "f"), "newton " + newton,
           "comm_modify vel yes",
           dim == 2 ? "region box block -10 10 -10 10 -0.5 0.5" : "region box block -10 10 -10 10 -10 10",

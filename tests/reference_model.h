@@ -6,6 +6,7 @@
 #include "lammps_fixture.h"
 
 #include <algorithm>
+#include <random>
 
 namespace grancoh_test {
 
@@ -58,6 +59,42 @@ inline void set_motion(Lammps &L, int tag, const Vec &v, const Vec &w)
   const auto s = num;
   L.cmd("set atom " + std::to_string(tag) + " vx " + s(v[0]) + " vy " + s(v[1]) + " vz " + s(v[2]) +
         " omega " + s(w[0]) + " " + s(w[1]) + " " + s(w[2]));
+}
+
+// A jittered, polydisperse, overlapping cluster of n^dim particles with random velocities and
+// spins (mass 1, radius 0.85 to 1.15, spacing 1.9). Returns the bodies as created.
+inline std::vector<Body> random_cluster(Lammps &L, int dim, int n, unsigned seed, bool periodic,
+                                        const std::string &newton = "on")
+{
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double a = 1.9, len = n * a;
+  const std::string pz = dim == 2 ? "p" : (periodic ? "p" : "f");
+  const std::string pxy = periodic ? "p p " : "f f ";
+  L.cmds({"units lj", "atom_style sphere", "atom_modify map array", "dimension " + std::to_string(dim), "boundary " + pxy + pz,
+          "newton " + newton, "comm_modify vel yes",
+          "region box block 0 " + num(len) + " 0 " + num(len) + " " +
+              (dim == 2 ? std::string("-0.5 0.5") : "0 " + num(len)),
+          "create_box 1 box"});
+  std::vector<Body> bodies;
+  const int nz = dim == 2 ? 1 : n;
+  for (int k = 0; k < nz; k++)
+    for (int j = 0; j < n; j++)
+      for (int i = 0; i < n; i++) {
+        Body b;
+        b.x = {(i + 0.5) * a + 0.15 * u(gen), (j + 0.5) * a + 0.15 * u(gen),
+               dim == 2 ? 0.0 : (k + 0.5) * a + 0.15 * u(gen)};
+        b.radius = 1.0 + 0.15 * u(gen);
+        b.v = {u(gen), u(gen), dim == 2 ? 0.0 : u(gen)};
+        b.w = {dim == 2 ? 0.0 : u(gen), dim == 2 ? 0.0 : u(gen), u(gen)};
+        bodies.push_back(b);
+        const int tag = static_cast<int>(bodies.size());
+        L.cmd("create_atoms 1 single " + num(b.x[0]) + " " + num(b.x[1]) + " " + num(b.x[2]) + " units box");
+        L.cmd("set atom " + std::to_string(tag) + " diameter " + num(2 * b.radius));
+        set_motion(L, tag, b.v, b.w);
+      }
+  L.cmd("set atom * mass 1.0");
+  return bodies;
 }
 
 }    // namespace grancoh_test

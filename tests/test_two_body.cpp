@@ -88,10 +88,10 @@ TEST_P(TwoBody, DashpotOpposesApproachAndSeparation)
   EXPECT_NEAR(run(a, b, c).f1[0], -110, 1e-9);
   a.v = {-1, 0, 0};    // separating: the dashpot holds back
   EXPECT_NEAR(run(a, b, c).f1[0], -90, 1e-9);
-  a.v = {1, 0, 0};    // in the attraction zone the dashpot acts as well
+  a.v = {1, 0, 0};    // in the attraction zone it still opposes the approach: less pull
   c.range = 0.05;
   b = at(2.02);
-  EXPECT_NEAR(run(a, b, c).f1[0], 20 + 10, 1e-9);
+  EXPECT_NEAR(run(a, b, c).f1[0], 20 - 10, 1e-9);
 }
 
 TEST_P(TwoBody, SlidingBelowAndAtTheCoulombCap)

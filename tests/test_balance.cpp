@@ -1,0 +1,147 @@
+// Many-body checks: momentum and angular momentum balance, newton on against off, the energy
+// against finite differences of positions, single() against the kernel.
+#include "reference_model.h"
+
+#include "neighbor.h"
+
+using namespace grancoh_test;
+
+namespace {
+
+const Coeffs ALL_TERMS{5e3, 20.0, 0.05, 30.0, 0.5};
+
+std::string thermo_pe(Lammps &L)
+{
+  L.cmd("compute pe all pe");
+  L.cmd("thermo_style custom step c_pe");
+  return "pe";
+}
+
+class Cluster : public ::testing::TestWithParam<int> {};
+
+TEST_P(Cluster, MomentumAndAngularMomentumBalance)
+{
+  const int dim = GetParam();
+  Lammps L;
+  const auto bodies = random_cluster(L, dim, dim == 2 ? 6 : 4, 7, false);
+  L.cmds({"pair_style gran/hooke/cohesive", ALL_TERMS.pair_coeff(), "run 0 post no"});
+  Vec fsum{0, 0, 0}, lsum{0, 0, 0};
+  double fscale = 0;
+  for (int tag = 1; tag <= static_cast<int>(bodies.size()); tag++) {
+    const Vec f = L.force(tag);
+    fsum = fsum + f;
+    fscale += norm(f);
+    // the contact point is shared: total torque about the origin balances
+    lsum = lsum + cross(L.position(tag), f) + L.torque(tag);
+  }
+  ASSERT_GT(fscale, 100.0) << "the cluster must be in contact";
+  for (int k = 0; k < 3; k++) {
+    EXPECT_NEAR(fsum[k], 0.0, 1e-12 * fscale) << "force sum " << k;
+    EXPECT_NEAR(lsum[k], 0.0, 1e-11 * fscale * 10) << "angular momentum balance " << k;
+  }
+}
+
+TEST_P(Cluster, NewtonOnAndOffAgree)
+{
+  const int dim = GetParam();
+  std::vector<Vec> f[2], t[2];
+  double pe[2], press[2];
+  for (int pass = 0; pass < 2; pass++) {
+    Lammps L;
+    const auto bodies = random_cluster(L, dim, 5, 11, true, pass == 0 ? "on" : "off");
+    L.cmds({"pair_style gran/hooke/cohesive", ALL_TERMS.pair_coeff()});
+    thermo_pe(L);
+    L.cmds({"compute press all pressure NULL pair", "thermo_style custom step c_pe c_press",
+            "run 0 post no"});
+    for (int tag = 1; tag <= static_cast<int>(bodies.size()); tag++) {
+      f[pass].push_back(L.force(tag));
+      t[pass].push_back(L.torque(tag));
+    }
+    pe[pass] = L.scalar("pe");
+    press[pass] = L.scalar("press");
+  }
+  for (size_t i = 0; i < f[0].size(); i++)
+    for (int k = 0; k < 3; k++) {
+      EXPECT_NEAR(f[0][i][k], f[1][i][k], 1e-10) << "force " << i;
+      EXPECT_NEAR(t[0][i][k], t[1][i][k], 1e-10) << "torque " << i;
+    }
+  EXPECT_NEAR(pe[0], pe[1], 1e-10 * std::abs(pe[0]));
+  EXPECT_NEAR(press[0], press[1], 1e-10 * std::abs(press[0]));
+  EXPECT_NE(pe[0], 0.0);
+}
+
+TEST_P(Cluster, ForceIsMinusTheEnergyGradient)
+{
+  const int dim = GetParam();
+  Lammps L;
+  const auto bodies = random_cluster(L, dim, 4, 3, true);
+  Coeffs c = ALL_TERMS;    // velocities zeroed below: only the spring acts
+  L.cmds({"pair_style gran/hooke/cohesive", c.pair_coeff(), "velocity all set 0 0 0",
+          "set atom * omega 0 0 0"});
+  thermo_pe(L);
+  L.cmd("run 0 post no");
+  const int natoms = static_cast<int>(bodies.size());
+  std::vector<Vec> force(natoms + 1);
+  for (int tag = 1; tag <= natoms; tag++) force[tag] = L.force(tag);
+  const double h = 1e-6;
+  int checked = 0;
+  for (int tag = 1; tag <= natoms; tag += 3) {
+    const Vec &f = force[tag];
+    const Vec x0 = L.position(tag);
+    for (int k = 0; k < dim; k++) {
+      double e[2];
+      for (int s = 0; s < 2; s++) {
+        Vec x = x0;
+        x[k] += (s == 0 ? h : -h);
+        L.cmd("set atom " + std::to_string(tag) + " x " + num(x[0]) + " y " + num(x[1]) + " z " + num(x[2]));
+        L.cmd("run 0 post no");
+        e[s] = L.scalar("pe");
+      }
+      L.cmd("set atom " + std::to_string(tag) + " x " + num(x0[0]) + " y " + num(x0[1]) + " z " + num(x0[2]));
+      const double fd = -(e[0] - e[1]) / (2 * h);
+      EXPECT_NEAR(f[k], fd, 1e-5 * (std::abs(f[k]) + 1.0)) << "atom " << tag << " dir " << k;
+      checked++;
+    }
+  }
+  EXPECT_GT(checked, 4);
+}
+
+TEST_P(Cluster, SingleMatchesTheKernel)
+{
+  const int dim = GetParam();
+  Lammps L;
+  const auto bodies = random_cluster(L, dim, 4, 5, false);
+  L.cmds({"pair_style gran/hooke/cohesive", ALL_TERMS.pair_coeff()});
+  thermo_pe(L);
+  L.cmds({"compute pl all pair/local eng fx fy fz p1 p2 p3 p4 p5",
+          "compute ids all property/local patom1 patom2", "run 0 post no"});
+  auto *pl = L.lmp->modify->get_compute_by_id("pl");
+  auto *ids = L.lmp->modify->get_compute_by_id("ids");
+  pl->compute_local();
+  ids->compute_local();
+  ASSERT_EQ(pl->size_local_rows, ids->size_local_rows);
+  ASSERT_GT(pl->size_local_rows, 5);
+  std::vector<Vec> f(bodies.size() + 1, Vec{0, 0, 0});
+  double eng = 0;
+  for (int row = 0; row < pl->size_local_rows; row++) {
+    const double *q = pl->array_local[row];
+    const int ti = static_cast<int>(ids->array_local[row][0]);
+    const int tj = static_cast<int>(ids->array_local[row][1]);
+    const Vec fnormal{q[1], q[2], q[3]};
+    const Vec n = (1.0 / norm(L.position(ti) - L.position(tj))) * (L.position(ti) - L.position(tj));
+    // fx fy fz is the normal force p1 n; p2..p4 the shear force
+    for (int k = 0; k < 3; k++) EXPECT_NEAR(fnormal[k], q[4] * n[k], 1e-9 * (std::abs(q[4]) + 1));
+    const Vec fij = fnormal + Vec{q[5], q[6], q[7]};
+    f[ti] = f[ti] + fij;
+    f[tj] = f[tj] - fij;
+    eng += q[0];
+  }
+  for (int tag = 1; tag <= static_cast<int>(bodies.size()); tag++)
+    for (int k = 0; k < 3; k++) EXPECT_NEAR(f[tag][k], L.force(tag)[k], 1e-9) << "atom " << tag;
+  EXPECT_NEAR(eng, L.scalar("pe"), 1e-9 * std::abs(eng));
+}
+
+INSTANTIATE_TEST_SUITE_P(Dim, Cluster, ::testing::Values(2, 3),
+                         [](const auto &info) { return std::to_string(info.param) + "d"; });
+
+}    // namespace
