@@ -1,6 +1,8 @@
 # Tests: GoogleTest programs driving LAMMPS through its library interface, and deck-level
 # tests that run tools/lmp and check what it printed.
 find_package(GTest REQUIRED)
+# Debian's python3 carries numpy and matplotlib for the tools; prefer it over others on PATH
+find_program(Python3_EXECUTABLE python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 if(NOT LAMMPS_BINARY_DIR OR NOT EXISTS "${LAMMPS_BINARY_DIR}/liblammps.so")
@@ -26,3 +28,17 @@ endfunction()
 
 add_lammps_gtest(test_two_body)
 add_lammps_gtest(test_balance)
+
+# deck-level tests: tools/lmp runs a deck, run_deck.py checks what it printed
+function(add_deck_test name)
+  add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/decks/run_deck.py ${ARGN})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${test_env}" LABELS deck)
+endfunction()
+set(decks ${CMAKE_CURRENT_SOURCE_DIR}/decks)
+add_deck_test(deck_missing_plugin ${decks}/missing_plugin.in
+  --expect "Open of file no_such_plugin.so failed"
+  --expect-error "Unrecognized pair style 'gran/hooke/cohesive'")
+add_deck_test(deck_unknown_keyword ${decks}/bad_keyword.in
+  --expect-error "unknown pair_coeff keyword gammax")
+add_deck_test(deck_hex2d_serial_mpi ${decks}/hex2d_all_terms.in
+  --expect "Loaded|gran/hooke/cohesive" --same-as-np 2 --same-as-np 4 --rtol 1e-9)
