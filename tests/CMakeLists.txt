@@ -42,3 +42,8 @@ add_deck_test(deck_unknown_keyword ${decks}/bad_keyword.in
   --expect-error "unknown pair_coeff keyword gammax")
 add_deck_test(deck_hex2d_serial_mpi ${decks}/hex2d_all_terms.in
   --expect "Loaded|gran/hooke/cohesive" --same-as-np 2 --same-as-np 4 --rtol 1e-9)
+
+# each area of the project registers its own tests in a file of its own
+foreach(area scene crosscheck stability bench)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake OPTIONAL)
+endforeach()
