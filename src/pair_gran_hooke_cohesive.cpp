@@ -194,13 +194,13 @@ void PairGranHookeCohesive::coeff(int narg, char **arg)
     if (!utils::is_double(text))
       error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff {} value {} is not a number", key, text);
     value[k] = utils::numeric(FLERR, text, false, lmp);
-    if (!std::isfinite(value[k]) || value[k] < 0.0)
-      error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff {} must be >= 0, got {}", key, text);
+    const bool positive = (k == 0);    // kn > 0, every other coefficient >= 0
+    if (!std::isfinite(value[k]) || value[k] < 0.0 || (positive && value[k] == 0.0))
+      error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff {} must be {} 0, got {}", key,
+                 positive ? ">" : ">=", text);
     given[k] = true;
   }
   if (!given[0]) error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff requires keyword kn");
-  if (value[0] <= 0.0)
-    error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff kn must be > 0, got {}", value[0]);
   if ((value[3] > 0.0) != (value[4] > 0.0) && comm->me == 0)
     error->warning(FLERR, "Pair gran/hooke/cohesive: shear friction needs both gammas and mu; "
                    "with gammas {} and mu {} types {} {} have none", value[3], value[4], arg[0], arg[1]);

@@ -28,6 +28,7 @@ endfunction()
 
 add_lammps_gtest(test_two_body)
 add_lammps_gtest(test_balance)
+add_lammps_gtest(test_style)
 
 # deck-level tests: tools/lmp runs a deck, run_deck.py checks what it printed
 function(add_deck_test name)

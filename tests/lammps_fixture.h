@@ -101,13 +101,13 @@ class Lammps {
 
 // Two particles of radius ri, rj, mass 1 each, in a non-periodic box; all else set by the caller.
 inline void two_particles(Lammps &L, int dim, double ri, double rj, const Vec &xi, const Vec &xj,
-                          const std::string &newton = "on")
+                          const std::string &newton = "on", int ntypes = 1)
 {
   L.cmds({"units lj", "atom_style sphere", "atom_modify map array", "dimension " + std::to_string(dim),
           "boundary f f " + std::string(dim == 2 ? "p" : "f"), "newton " + newton,
           "comm_modify vel yes",
           dim == 2 ? "region box block -10 10 -10 10 -0.5 0.5" : "region box block -10 10 -10 10 -10 10",
-          "create_box 1 box"});
+          "create_box " + std::to_string(ntypes) + " box"});
   auto place = [&](const Vec &x) {
     L.cmd("create_atoms 1 single " + num(x[0]) + " " + num(x[1]) + " " + num(x[2]) + " units box");
   };
