@@ -14,13 +14,16 @@
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "math_const.h"
 #include "update.h"
 
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 using namespace LAMMPS_NS;
+using MathConst::MY_PI;
 
 namespace {
 struct Vec3 {
@@ -30,6 +33,11 @@ struct Vec3 {
 // the five pair_coeff keywords, in the order restart files and data files store them
 const char *const KEYWORDS[] = {"kn", "gamman", "range", "gammas", "mu"};
 constexpr int NKEYS = 5;
+
+constexpr double BIG = 1.0e300;
+
+// dt above this fraction of the shortest contact period 2 pi sqrt(m_eff / kn) draws a warning
+constexpr double DT_WARN = 0.1;
 
 // pairs closer than this fraction of R_i + R_j have no defined normal
 constexpr double COINCIDENT = 1.0e-10;
@@ -90,7 +98,7 @@ PairGranHookeCohesive::PairGranHookeCohesive(LAMMPS *lmp) : Pair(lmp)
   svector = new double[single_extra];
 
   kn = gamman = range = gammas = mu = nullptr;
-  maxrad = nullptr;
+  maxrad = minmass = nullptr;
   params = nullptr;
   overlap_warn = 0.25;
   overlap_warned = 0;
@@ -113,6 +121,7 @@ PairGranHookeCohesive::~PairGranHookeCohesive()
     memory->destroy(gammas);
     memory->destroy(mu);
     memory->destroy(maxrad);
+    memory->destroy(minmass);
   }
   memory->destroy(params);
 }
@@ -131,8 +140,10 @@ void PairGranHookeCohesive::allocate()
   memory->create(gammas, np1, np1, "pair:gammas");
   memory->create(mu, np1, np1, "pair:mu");
   memory->create(maxrad, np1, "pair:maxrad");
+  memory->create(minmass, np1, "pair:minmass");
   for (int i = 0; i < np1; i++) {
     maxrad[i] = 0.0;
+    minmass[i] = BIG;
     for (int j = 0; j < np1; j++) {
       setflag[i][j] = 0;
       kn[i][j] = gamman[i][j] = range[i][j] = gammas[i][j] = mu[i][j] = 0.0;
@@ -232,14 +243,18 @@ void PairGranHookeCohesive::init_style()
   // within the attraction range are found as well
   neighbor->add_request(this);
 
+  // per type: the largest radius sets the cutoff, the smallest mass the contact period
   const int ntypes = atom->ntypes;
-  double *local = new double[ntypes + 1];
-  for (int i = 0; i <= ntypes; i++) local[i] = 0.0;
+  std::vector<double> rad(ntypes + 1, 0.0), mass(ntypes + 1, BIG);
   const double *radius = atom->radius;
   const int *type = atom->type;
-  for (int i = 0; i < atom->nlocal; i++) local[type[i]] = MAX(local[type[i]], radius[i]);
-  MPI_Allreduce(local, maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
-  delete[] local;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = type[i];
+    rad[t] = MAX(rad[t], radius[i]);
+    mass[t] = MIN(mass[t], atom->rmass_flag ? atom->rmass[i] : atom->mass[t]);
+  }
+  MPI_Allreduce(rad.data(), maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(mass.data(), minmass, ntypes + 1, MPI_DOUBLE, MPI_MIN, world);
 
   overlap_warned = 0;
 }
@@ -297,7 +312,51 @@ void PairGranHookeCohesive::choose_terms()
   if ((dashpot_on || friction_on) && !comm->ghost_velocity)
     error->all(FLERR, "Pair gran/hooke/cohesive with gamman or gammas requires ghost atoms to "
                "store velocities: use comm_modify vel yes");
+  check_timestep();
   pick_kernels();
+}
+
+/* ----------------------------------------------------------------------
+   warn when dt resolves the fastest contact poorly: the undamped period
+   2 pi sqrt(m_eff / kn) of the two lightest particles of a type pair, and
+   the dashpot's relaxation time m_eff / gamman
+------------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::check_timestep()
+{
+  if (comm->me != 0) return;
+  const double dt = update->dt;
+  const int ntypes = atom->ntypes;
+  double worst = 0.0, worst_damp = 0.0;
+  int wi = 0, wj = 0, di = 0, dj = 0;
+  double period = 0.0, relax = 0.0;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      if (minmass[i] >= BIG || minmass[j] >= BIG) continue;    // no atoms of this type
+      const double meff = minmass[i] * minmass[j] / (minmass[i] + minmass[j]);
+      const double t = 2.0 * MY_PI * sqrt(meff / kn[i][j]);
+      if (dt / t > worst) {
+        worst = dt / t;
+        period = t;
+        wi = i;
+        wj = j;
+      }
+      if (gamman[i][j] > 0.0 && dt * gamman[i][j] / meff > worst_damp) {
+        worst_damp = dt * gamman[i][j] / meff;
+        relax = meff / gamman[i][j];
+        di = i;
+        dj = j;
+      }
+    }
+  if (worst > DT_WARN)
+    error->warning(FLERR, "Pair gran/hooke/cohesive: timestep {} is {:.3g} of the shortest contact "
+                   "period {:.4g} (types {} {}, kn {}, lightest mass {}); keep it below {} of the "
+                   "period for accuracy (Verlet is unstable above 1/pi)",
+                   dt, worst, period, wi, wj, kn[wi][wj], MIN(minmass[wi], minmass[wj]), DT_WARN);
+  if (worst_damp > 1.0)
+    error->warning(FLERR, "Pair gran/hooke/cohesive: timestep {} exceeds the dashpot relaxation "
+                   "time m_eff/gamman = {:.4g} of types {} {}: the dashpot is integrated unstably",
+                   dt, relax, di, dj);
 }
 
 /* ---------------------------------------------------------------------- */

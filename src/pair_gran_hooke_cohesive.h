@@ -42,6 +42,7 @@ class PairGranHookeCohesive : public Pair {
   // user coefficients per type pair, as given or mixed; 0 means "term off"
   double **kn, **gamman, **range, **gammas, **mu;
   double *maxrad;             // largest radius of each type, sets the cutoff
+  double *minmass;            // smallest mass of each type, sets the contact period
   double overlap_warn;        // warn once when an overlap exceeds this fraction of R_i + R_j
   int overlap_warned;
 
@@ -53,6 +54,7 @@ class PairGranHookeCohesive : public Pair {
 
   void allocate();
   void choose_terms();
+  void check_timestep();
   void pick_kernels();
   void check_overlap(int, int, double, double);
   [[noreturn]] void coincident(int, int);

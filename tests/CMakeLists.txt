@@ -48,3 +48,11 @@ add_deck_test(deck_hex2d_serial_mpi ${decks}/hex2d_all_terms.in
 foreach(area scene crosscheck stability bench)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake OPTIONAL)
 endforeach()
+
+# the style's guards: a timestep too large for the contact, a deep overlap, and their absence
+add_deck_test(deck_warns_large_timestep ${decks}/two_discs.in --var dt 5e-4
+  --expect "WARNING: Pair gran/hooke/cohesive: timestep 0.0005 is 0.252 of the shortest contact period 0.001987")
+add_deck_test(deck_warns_deep_overlap ${decks}/two_discs.in --var dist 0.9
+  --expect "WARNING: Pair gran/hooke/cohesive: overlap 1.1 of atoms 1 and 2 exceeds overlap/warn 0.25")
+add_deck_test(deck_paper_settings_are_quiet ${decks}/two_discs.in
+  --expect "^Loop time" --expect "(?s)^((?!WARNING: Pair gran).)*$")
