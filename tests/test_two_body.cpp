@@ -160,6 +160,36 @@ TEST_P(TwoBody, RandomPairsMatchTheReference)
   }
 }
 
+// A size-based neighbor list pads the contact distance by the skin alone; the style's list
+// must reach range beyond contact even with a skin far smaller than range.
+TEST_P(TwoBody, AttractionBeyondTheSkinIsFound)
+{
+  Lammps L;
+  two_particles(L, dim(), 1.0, 1.0, {0, 0, 0}, {2.04, 0, 0}, newton());
+  L.cmds({"pair_coeff * * kn 1000 range 0.05", "neighbor 0.001 bin", "run 0 post no"});
+  EXPECT_NEAR(L.force(1)[0], 1000 * 0.04, 1e-9);
+}
+
+// Two discs closing in from far beyond range + skin with a small skin and rebuilds on demand
+// move exactly as with a skin so large that the pair is always listed.
+TEST_P(TwoBody, ApproachFromBeyondTheSkinMatchesAnAlwaysListedPair)
+{
+  auto final_state = [&](const std::string &neigh) {
+    Lammps L;
+    two_particles(L, dim(), 1.0, 1.0, {0, 0, 0}, {2.5, 0, 0}, newton());
+    set_motion(L, 1, {2.0, 0, 0}, {0, 0, 0});
+    L.cmds({"pair_coeff * * kn 1000 range 0.05", neigh,
+            "fix 1 all nve/sphere" + std::string(dim() == 2 ? " disc" : ""), "timestep 0.001",
+            "run 400 post no"});
+    return std::make_pair(L.position(1), L.lmp->atom->v[L.local_index(1)][0]);
+  };
+  const auto every = final_state("neighbor 1.0 bin");
+  const auto checked = final_state("neighbor 0.01 bin");
+  EXPECT_LT(every.second, 1.5) << "the discs must have met and exchanged momentum";
+  EXPECT_DOUBLE_EQ(every.first[0], checked.first[0]);
+  EXPECT_DOUBLE_EQ(every.second, checked.second);
+}
+
 INSTANTIATE_TEST_SUITE_P(DimNewton, TwoBody,
                          ::testing::Combine(::testing::Values(2, 3), ::testing::Values("on", "off")),
                          [](const auto &info) {
