@@ -141,6 +141,39 @@ TEST_P(Cluster, SingleMatchesTheKernel)
   EXPECT_NEAR(eng, L.scalar("pe"), 1e-9 * std::abs(eng));
 }
 
+// The global virial is the pair sum of r_ij (x) F_ij, tangential forces included, and the
+// per-atom stress adds up to it.
+TEST_P(Cluster, VirialAndStressAtomMatchThePairSum)
+{
+  const int dim = GetParam();
+  Lammps L;
+  const auto bodies = random_cluster(L, dim, 4, 9, false);
+  L.cmds({"pair_style gran/hooke/cohesive", ALL_TERMS.pair_coeff(), "compute sa all stress/atom NULL pair",
+          "compute sasum all reduce sum c_sa[1] c_sa[2] c_sa[3] c_sa[4] c_sa[5] c_sa[6]",
+          "compute press all pressure NULL pair", "thermo_style custom step c_press c_sasum[1]",
+          "run 0 post no"});
+  double want[6] = {0, 0, 0, 0, 0, 0};
+  for (size_t i = 0; i < bodies.size(); i++)
+    for (size_t j = i + 1; j < bodies.size(); j++) {
+      const auto pr = reference_pair(bodies[i], bodies[j], ALL_TERMS);
+      if (!pr.active) continue;
+      const Vec r = bodies[i].x - bodies[j].x;
+      const Vec &f = pr.force_i;
+      const double w[6] = {r[0] * f[0], r[1] * f[1], r[2] * f[2], r[0] * f[1], r[0] * f[2], r[1] * f[2]};
+      for (int k = 0; k < 6; k++) want[k] += w[k];
+    }
+  L.scalar("press");    // tallies the virial of this step
+  auto *sasum = L.lmp->modify->get_compute_by_id("sasum");
+  sasum->compute_vector();
+  const double *virial = L.lmp->force->pair->virial;
+  const double scale = std::abs(want[0]) + std::abs(want[1]) + 1.0;
+  ASSERT_GT(scale, 10.0);
+  for (int k = 0; k < 6; k++) {
+    EXPECT_NEAR(virial[k], want[k], 1e-9 * scale) << "virial " << k;
+    EXPECT_NEAR(-sasum->vector[k], want[k], 1e-9 * scale) << "stress/atom sum " << k;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Dim, Cluster, ::testing::Values(2, 3),
                          [](const auto &info) { return std::to_string(info.param) + "d"; });
 
