@@ -27,9 +27,9 @@ endif()
 
 # A LAMMPS build folder knows its source tree.
 if(NOT LAMMPS_SOURCE_DIR AND LAMMPS_BINARY_DIR AND EXISTS "${LAMMPS_BINARY_DIR}/CMakeCache.txt")
-  load_cache("${LAMMPS_BINARY_DIR}" READ_WITH_PREFIX HOST_ LAMMPS_SOURCE_DIR LAMMPS_SIZES)
-  if(HOST_LAMMPS_SOURCE_DIR)
-    set(LAMMPS_SOURCE_DIR "${HOST_LAMMPS_SOURCE_DIR}")
+  load_cache("${LAMMPS_BINARY_DIR}" READ_WITH_PREFIX HOST_ lammps_SOURCE_DIR LAMMPS_SIZES)
+  if(HOST_lammps_SOURCE_DIR)    # LAMMPS's cmake/ folder: the headers are in ../src
+    get_filename_component(LAMMPS_SOURCE_DIR "${HOST_lammps_SOURCE_DIR}/../src" ABSOLUTE)
   endif()
   if(HOST_LAMMPS_SIZES)
     set(LAMMPS_SIZES "${HOST_LAMMPS_SIZES}")

@@ -118,6 +118,24 @@ TEST(Style, GlobalVectorCountsPairsZonesOverlapAndPower)
   EXPECT_NEAR(v[4], 2 * 30.0 * 0.2 * 0.2, 1e-9);
 }
 
+TEST(Style, GroupGroupSeesTheNormalForces)
+{
+  Lammps L;
+  two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {1.9, 0, 0});
+  L.cmds({"create_atoms 1 single -1.2 1.6 0 units box", "set atom 3 diameter 2.0", "set atom 3 mass 1.0"});
+  set_motion(L, 1, {0.5, 0.2, 0}, {0, 0, 0});
+  L.cmds({"pair_coeff * * kn 1e3 gamman 10 range 0.05", "group a id 1", "group b id 2 3",
+          "compute gg a group/group b", "compute pe all pe", "thermo_style custom step c_gg c_pe",
+          "run 0 post no"});
+  auto *gg = L.lmp->modify->get_compute_by_id("gg");
+  const double energy = gg->compute_scalar();
+  gg->compute_vector();
+  const Vec f1 = L.force(1);
+  ASSERT_GT(norm(f1), 10.0);
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(gg->vector[k], f1[k], 1e-9) << k;
+  EXPECT_NEAR(energy, L.scalar("pe"), 1e-9);    // every pair involves atom 1
+}
+
 TEST(Style, RestartCarriesTheCoefficients)
 {
   const std::string file = testing::TempDir() + "grancoh_restart.bin";
