@@ -68,7 +68,10 @@ template <int DASHPOT, int FRICTION> struct Contact {
       const double vtsq = vt0 * vt0 + vt1 * vt1 + vt2 * vt2;
       if (vtsq > 0.0) {
         const double vt = sqrt(vtsq);
-        const double fmag = fmin(p.gammas * vt, p.mu * fabs(fn));
+        // the smaller of the two, as fmin() gives it for numbers: inline, where a call to
+        // libm's fmin would make the compiler spill every live register around it
+        const double fvisc = p.gammas * vt, fcoul = p.mu * fabs(fn);
+        const double fmag = fcoul < fvisc ? fcoul : fvisc;
         const double scale = -fmag / vt;
         ft[0] = scale * vt0;
         ft[1] = scale * vt1;
@@ -256,6 +259,17 @@ void PairGranHookeCohesive::init_style()
   MPI_Allreduce(rad.data(), maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(mass.data(), minmass, ntypes + 1, MPI_DOUBLE, MPI_MIN, world);
 
+  // every type pair this style handles (as set, or mixed from I I and J J; under
+  // pair_style hybrid only some are), packed for the kernel; the rest stay zero
+  const int np1 = ntypes + 1;
+  memory->destroy(params);
+  memory->create(params, np1 * np1, "pair:params");
+  for (int k = 0; k < np1 * np1; k++) params[k] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++)
+      if (setflag[i][j] || (setflag[i][i] && setflag[j][j])) mix(i, j);
+  choose_terms();
+
   overlap_warned = 0;
 }
 
@@ -265,6 +279,16 @@ void PairGranHookeCohesive::init_style()
 ------------------------------------------------------------------------- */
 
 double PairGranHookeCohesive::init_one(int i, int j)
+{
+  mix(i, j);
+  return maxrad[i] + maxrad[j] + range[i][j];
+}
+
+/* ----------------------------------------------------------------------
+   complete type pair i,j (mixing it if never set) and its packed copy
+------------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::mix(int i, int j)
 {
   if (setflag[i][j] == 0) {
     kn[i][j] = sqrt(kn[i][i] * kn[j][j]);
@@ -278,17 +302,8 @@ double PairGranHookeCohesive::init_one(int i, int j)
   range[j][i] = range[i][j];
   gammas[j][i] = gammas[i][j];
   mu[j][i] = mu[i][j];
-
   const int np1 = atom->ntypes + 1;
-  if (i == 1 && j == 1) {
-    memory->destroy(params);
-    memory->create(params, np1 * np1, "pair:params");
-    for (int k = 0; k < np1 * np1; k++) params[k] = {0.0, 0.0, 0.0, 0.0, 0.0};
-  }
   params[i * np1 + j] = params[j * np1 + i] = {kn[i][j], gamman[i][j], range[i][j], gammas[i][j], mu[i][j]};
-
-  if (i == atom->ntypes && j == i) choose_terms();    // the last of Pair::init()'s calls
-  return maxrad[i] + maxrad[j] + range[i][j];
 }
 
 /* ----------------------------------------------------------------------

@@ -53,6 +53,7 @@ class PairGranHookeCohesive : public Pair {
   Kernel kernel[4];           // chosen at init for the active terms; index evflag*2+newton
 
   void allocate();
+  void mix(int, int);
   void choose_terms();
   void check_timestep();
   void pick_kernels();

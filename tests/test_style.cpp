@@ -136,6 +136,18 @@ TEST(Style, GroupGroupSeesTheNormalForces)
   EXPECT_NEAR(energy, L.scalar("pe"), 1e-9);    // every pair involves atom 1
 }
 
+TEST(Style, WorksAsAHybridSubStyle)
+{
+  Lammps L;    // type 2, the last type, is not ours: init must not rely on it
+  two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {1.9, 0, 0}, "on", 2);
+  L.cmds({"create_atoms 2 single 0 1.5 0 units box", "set atom 3 diameter 2.0", "set atom 3 mass 1.0",
+          "pair_style hybrid gran/hooke/cohesive zero 3.0",
+          "pair_coeff 1 1 gran/hooke/cohesive kn 1e3 gamman 10", "pair_coeff 1 2 zero",
+          "pair_coeff 2 2 zero", "run 0 post no"});
+  EXPECT_NEAR(L.force(1)[0], -100.0, 1e-9);
+  EXPECT_NEAR(L.force(1)[1], 0.0, 1e-12) << "the 1-2 pair belongs to pair zero";
+}
+
 TEST(Style, RestartCarriesTheCoefficients)
 {
   const std::string file = testing::TempDir() + "grancoh_restart.bin";
