@@ -1,12 +1,17 @@
 #!/usr/bin/env python3
 """Run a LAMMPS deck through tools/lmp (serially or under mpirun) and check what it printed.
 
-  run_deck.py DECK [--np N] [--var NAME VALUE ...] [--expect REGEX ...]
-              [--expect-error REGEX] [--same-as-np M [--rtol R]] [--compare-deck DECK2]
+  run_deck.py DECK [--np N] [--grid PXxPYxPZ] [--var NAME VALUE ...] [--expect REGEX ...]
+              [--reject REGEX ...] [--expect-error REGEX] [--same-as-np M ...]
+              [--same-as-grid M PXxPYxPZ ...] [--rtol R] [--atol A] [--compare-deck DECK2]
 
 Without --expect-error the run must succeed.  --same-as-np reruns the deck on M ranks and
-requires every thermo column to agree to the relative tolerance; --compare-deck runs a second
-deck (same variables) and compares thermo the same way.
+requires every thermo column to agree to the tolerance (|a - b| <= atol + rtol max(|a|, |b|);
+atol is 0 unless given); --compare-deck runs a second deck (same variables) and compares
+thermo the same way.  --reject fails the test if the output matches REGEX.
+Processor grids: --grid and --same-as-grid M PXxPYxPZ pass -var px PX -var py PY -var pz PZ
+(on M ranks), for a deck that says `processors ${px} ${py} ${pz}` (with `variable px index *`
+and so on as its defaults).
 """
 import argparse
 import os
@@ -49,33 +54,54 @@ def thermo(text):
     return rows
 
 
-def compare(a, b, rtol, what):
+def compare(a, b, rtol, what, atol=0.0):
     if not a or len(a) != len(b):
         return f"{what}: {len(a)} thermo rows against {len(b)}"
-    worst = 0.0
-    for ra, rb in zip(a, b):
-        for x, y in zip(ra, rb):
+    worst, excess, where = 0.0, 0.0, ""
+    for row, (ra, rb) in enumerate(zip(a, b)):
+        if len(ra) != len(rb):
+            return f"{what}: thermo rows of {len(ra)} and {len(rb)} columns"
+        for col, (x, y) in enumerate(zip(ra, rb)):
             scale = max(abs(x), abs(y), 1e-300)
+            if abs(x - y) / scale > worst:
+                where = f" at row {row} column {col + 1}: {x!r} against {y!r}"
             worst = max(worst, abs(x - y) / scale)
-    print(f"{what}: {len(a)} rows, largest relative difference {worst:.3e} (tolerance {rtol:g})")
-    return None if worst <= rtol else f"{what}: difference {worst:.3e} exceeds {rtol:g}"
+            excess = max(excess, abs(x - y) / (atol + rtol * scale) if atol + rtol * scale > 0 else
+                         (0.0 if x == y else float("inf")))
+    extra = f", atol {atol:g}" if atol > 0 else ""
+    print(f"{what}: {len(a)} rows, largest relative difference {worst:.3e} (tolerance {rtol:g}{extra})"
+          + (where if worst > 0 else ""))
+    return None if excess <= 1.0 else f"{what}: difference {worst:.3e} exceeds {rtol:g}{extra}"
+
+
+def grid_vars(grid):
+    """'2x1x1' -> the deck variables px py pz"""
+    parts = grid.lower().split("x")
+    if len(parts) != 3:
+        raise SystemExit(f"run_deck.py: grid {grid!r} is not PXxPYxPZ")
+    return [["px", parts[0]], ["py", parts[1]], ["pz", parts[2]]]
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("deck")
     ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--grid")
     ap.add_argument("--var", nargs=2, action="append", default=[])
     ap.add_argument("--expect", action="append", default=[])
     ap.add_argument("--expect-error")
     ap.add_argument("--same-as-np", type=int, action="append", default=[])
+    ap.add_argument("--same-as-grid", nargs=2, action="append", default=[])
+    ap.add_argument("--reject", action="append", default=[])
+    ap.add_argument("--atol", type=float, default=0.0)
     ap.add_argument("--compare-deck")
     ap.add_argument("--rtol", type=float, default=1e-10)
     args = ap.parse_args()
 
     failures = []
     with tempfile.TemporaryDirectory() as work:
-        rc, out = run(args.deck, args.np, args.var, work)
+        base_vars = args.var + (grid_vars(args.grid) if args.grid else [])
+        rc, out = run(args.deck, args.np, base_vars, work)
         print(out[-4000:])
         if args.expect_error:
             if rc == 0:
@@ -87,14 +113,20 @@ def main():
         for pattern in args.expect:
             if not re.search(pattern, out, re.MULTILINE):
                 failures.append(f"output lacks {pattern!r}")
+        for pattern in args.reject:
+            if re.search(pattern, out, re.MULTILINE):
+                failures.append(f"output has {pattern!r}")
         base = thermo(out)
-        for np in args.same_as_np:
+        what = f"{args.np} ranks" + (f" ({args.grid})" if args.grid else "")
+        others = [(np, None) for np in args.same_as_np] + [(int(np), g) for np, g in args.same_as_grid]
+        for np, grid in others:
             with tempfile.TemporaryDirectory() as work2:
-                rc2, out2 = run(args.deck, np, args.var, work2)
+                rc2, out2 = run(args.deck, np, args.var + (grid_vars(grid) if grid else []), work2)
             if rc2 != 0:
                 failures.append(f"the run on {np} ranks failed:\n{out2[-2000:]}")
                 continue
-            msg = compare(base, thermo(out2), args.rtol, f"{args.np} against {np} ranks")
+            other = f"{np} ranks" + (f" ({grid})" if grid else "")
+            msg = compare(base, thermo(out2), args.rtol, f"{what} against {other}", args.atol)
             if msg:
                 failures.append(msg)
         if args.compare_deck:
@@ -103,7 +135,8 @@ def main():
             if rc2 != 0:
                 failures.append(f"{args.compare_deck} failed:\n{out2[-2000:]}")
             else:
-                msg = compare(base, thermo(out2), args.rtol, f"{args.deck} against {args.compare_deck}")
+                msg = compare(base, thermo(out2), args.rtol, f"{args.deck} against {args.compare_deck}",
+                              args.atol)
                 if msg:
                     failures.append(msg)
     for f in failures:
