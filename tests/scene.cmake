@@ -1,0 +1,33 @@
+# The paper's shear cell (examples/shearcell) and its analysis (tools/stickslip.py): label scene
+set(scene ${CMAKE_CURRENT_SOURCE_DIR}/scene)
+
+# the analysis on synthetic sawtooth, ringing, noise and friction-law signals
+add_test(NAME scene_stickslip_synthetic COMMAND ${Python3_EXECUTABLE} ${scene}/test_stickslip.py -v)
+set_tests_properties(scene_stickslip_synthetic PROPERTIES LABELS scene)
+
+# 240 discs (15 rows of 15 on a wall of 15) at p = 1e4, v_fr = 0.5, on 2 ranks: stick-slip
+# with the critical stress of the 729-disc cell (size independent, 1.27e5), a period of one
+# lattice spacing over v_fr (2r / v_fr = 4) and the load carried by the wall (mean normal = p)
+add_test(NAME scene_shearcell_stickslip COMMAND ${Python3_EXECUTABLE} ${scene}/check_shearcell.py
+  --np 2 --var NT 15 --var steps 120000 --var outevery 50
+  --expect events 3 10 --expect critical 1.15e5 1.40e5 --expect period 3.8 4.2
+  --expect normal_mean 9.5e3 1.05e4)
+set_tests_properties(scene_shearcell_stickslip PROPERTIES ENVIRONMENT "${test_env}" LABELS scene
+  TIMEOUT 600)
+
+# the deck's other branches start and run: 3D variant, rotating top row, every term off but kn,
+# rows' velocity and snapshots
+add_deck_test(scene_shearcell3d_smoke ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell3d
+  --var shearcell ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
+  --var NT 7 --var NZ 3 --var steps 2000 --var thermo 1000 --var snapevery 2000
+  --expect "Created 168 atoms" --expect "^\\s+2000\\s+0.2\\s+168\\s")
+add_deck_test(scene_shearcell_options ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
+  --var NT 7 --var steps 2000 --var thermo 1000 --var toprot 1 --var dashpot 0 --var attract 0
+  --var friction 0 --var layerevery 1000 --var ramp 0
+  --expect "Created 56 atoms" --expect "7 atoms in group wall" --expect "^\\s+2000\\s+0.2\\s+56\\s")
+# the paper's cell is the same on 1 and 2 ranks (with every term off, an undamped impact is
+# chaotic and round-off grows to O(1) within 2000 steps: that case is left out)
+add_deck_test(scene_shearcell_serial_mpi ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
+  --var NT 9 --var steps 3000 --var thermo 500 --same-as-np 2 --rtol 1e-7)
+set_tests_properties(scene_shearcell3d_smoke scene_shearcell_options scene_shearcell_serial_mpi
+  PROPERTIES LABELS "deck;scene")

@@ -1,0 +1,165 @@
+#!/usr/bin/python3
+"""Figures that stand beside Matthey and Hansen (1998), figures 2 to 6 (PNG, matplotlib Agg).
+
+  tools/figures.py trace WALL.dat [...] [--label L ...] -o fig3.png [--shear-only] [--tmax T]
+        wall shear stress, normal stress and mean slab velocity against time (figures 3, 4)
+  tools/figures.py layers LAYERS.dat -o fig5.png [--t0 T --t1 T] [--every K]
+        horizontal velocity of each row against time, stacked by row (figure 5)
+  tools/figures.py friction TABLE.csv -o fig6.png
+        mean shear stress against pressure per v_fr, with the fit a + b p (figure 6)
+  tools/figures.py snapshots A.png B.png ... -o fig2.png [--titles ...]
+        snapshots side by side (figure 2)
+"""
+import argparse
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import stickslip  # noqa: E402
+
+
+def trace(args):
+    panels = 1 if args.shear_only else 3
+    fig, axes = plt.subplots(panels, 1, figsize=(8, 2.6 * panels + 0.6), sharex=True, squeeze=False)
+    axes = axes[:, 0]
+    labels = args.label or [os.path.basename(f) for f in args.files]
+    for path, label in zip(args.files, labels):
+        d = stickslip.load_wall(path)
+        keep = d["time"] <= args.tmax if args.tmax else slice(None)
+        t = d["time"][keep]
+        line, = axes[0].plot(t, d["shear"][keep], lw=0.8, label=label)
+        ev = stickslip.events(t, d["shear"][keep])
+        if ev:
+            axes[0].plot([e[0] for e in ev], [e[1] for e in ev], "v", color=line.get_color(), ms=5)
+        if panels == 3:
+            axes[1].plot(t, d["normal"][keep], lw=0.6)
+            axes[2].plot(t, d["vslab"][keep], lw=0.6)
+    axes[0].set_ylabel("wall shear stress")
+    axes[0].legend(loc="upper left", fontsize=8)
+    if panels == 3:
+        axes[1].set_ylabel("wall normal stress")
+        axes[2].set_ylabel("mean slab vx")
+    axes[-1].set_xlabel("time")
+    axes[0].set_title(args.title or "wall stress (triangles: detected slips)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(args.output, dpi=110)
+
+
+def read_chunks(path):
+    """fix ave/chunk file -> steps (n), values (n, nchunks) of the last column."""
+    steps, blocks, cur = [], [], None
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                continue
+            w = line.split()
+            if len(w) == 3 and not line.startswith(" "):
+                steps.append(int(w[0]))
+                cur = []
+                blocks.append(cur)
+            elif cur is not None and w:
+                cur.append(float(w[-1]))
+    n = min(len(b) for b in blocks)
+    return np.array(steps), np.array([b[:n] for b in blocks])
+
+
+def layers(args):
+    steps, vx = read_chunks(args.file)
+    t = steps * args.dt
+    keep = (t >= args.t0) & (t <= (args.t1 if args.t1 else t.max()))
+    t, vx = t[keep], vx[keep]
+    rows = vx.shape[1]
+    scale = args.scale or max(np.percentile(np.abs(vx), 99.5), 1e-12)
+    fig, ax = plt.subplots(figsize=(8, 7))
+    for k in range(0, rows, args.every):
+        ax.plot(t, k + 1 + vx[:, k] / scale, lw=0.6, color="k")
+        ax.axhline(k + 1, lw=0.3, color="0.8")
+    ax.set_xlabel("time")
+    ax.set_ylabel(f"row above the wall  +  vx / {scale:.3g}")
+    ax.set_title("horizontal velocity of each row (row 1 touches the wall)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(args.output, dpi=110)
+
+
+def friction(args):
+    rows = list(csv.DictReader(open(args.table)))
+    fig, ax = plt.subplots(figsize=(6.5, 5))
+    allp = np.array([float(r["p"]) for r in rows])
+    for vfr, marker in zip(sorted({r["vfr"] for r in rows}, key=float), "o*sd"):
+        sel = [r for r in rows if r["vfr"] == vfr]
+        p = np.array([float(r["p"]) for r in sel])
+        tau = np.array([float(r[args.y]) for r in sel])
+        ax.plot(p, tau, marker, ms=8, mfc="none" if marker == "o" else None, label=f"v_fr = {vfr}")
+    p_all = np.array([float(r["p"]) for r in rows])
+    tau_all = np.array([float(r[args.y]) for r in rows])
+    fit = stickslip.fit_friction(p_all, tau_all)
+    grid = np.logspace(np.log10(allp.min()), np.log10(allp.max()), 100)
+    ax.plot(grid, fit["a"] + fit["b"] * grid, "k-", lw=1,
+            label=f"fit {fit['a']:.3g} + {fit['b']:.3g} p")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("pressure p on the top row")
+    ax.set_ylabel("mean wall shear stress over whole cycles")
+    ax.legend(fontsize=8)
+    ax.grid(True, which="both", lw=0.3)
+    fig.tight_layout()
+    fig.savefig(args.output, dpi=110)
+
+
+def snapshots(args):
+    images = [plt.imread(f) for f in args.files]
+    fig, axes = plt.subplots(1, len(images), figsize=(4.2 * len(images), 4), squeeze=False)
+    titles = args.titles or [os.path.basename(f) for f in args.files]
+    for ax, img, title in zip(axes[0], images, titles):
+        # crop the white margin dump image leaves around the cell
+        dark = np.where(img[..., :3].mean(axis=2) < 0.97)
+        if len(dark[0]):
+            img = img[dark[0].min():dark[0].max() + 1, dark[1].min():dark[1].max() + 1]
+        ax.imshow(img)
+        ax.set_title(title, fontsize=9)
+        ax.axis("off")
+    fig.tight_layout()
+    fig.savefig(args.output, dpi=110)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="what", required=True)
+    a = sub.add_parser("trace")
+    a.add_argument("files", nargs="+")
+    a.add_argument("--label", action="append")
+    a.add_argument("--title")
+    a.add_argument("--tmax", type=float)
+    a.add_argument("--shear-only", action="store_true")
+    a.add_argument("-o", "--output", required=True)
+    a = sub.add_parser("layers")
+    a.add_argument("file")
+    a.add_argument("--dt", type=float, default=1e-4)
+    a.add_argument("--t0", type=float, default=0.0)
+    a.add_argument("--t1", type=float)
+    a.add_argument("--every", type=int, default=1, help="draw every K-th row")
+    a.add_argument("--scale", type=float, help="velocity per row spacing in the plot")
+    a.add_argument("-o", "--output", required=True)
+    a = sub.add_parser("friction")
+    a.add_argument("table")
+    a.add_argument("--y", default="mean")
+    a.add_argument("-o", "--output", required=True)
+    a = sub.add_parser("snapshots")
+    a.add_argument("files", nargs="+")
+    a.add_argument("--titles", nargs="+")
+    a.add_argument("-o", "--output", required=True)
+    args = ap.parse_args()
+    {"trace": trace, "layers": layers, "friction": friction, "snapshots": snapshots}[args.what](args)
+    print(args.output)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
