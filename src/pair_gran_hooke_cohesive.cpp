@@ -83,6 +83,147 @@ template <int DASHPOT, int FRICTION> struct Contact {
 };
 }    // namespace
 
+/* ----------------------------------------------------------------------
+   the packed kernel: the active pairs of one atom i are collected first,
+   then their contact forces are computed two at a time in SSE2 registers
+   (each lane does exactly the operations of Contact, in the same order, so
+   the result is bit for bit the scalar one), then summed up in list order
+------------------------------------------------------------------------- */
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#define GRANCOH_PACKED 1
+#else
+#define GRANCOH_PACKED 0
+#endif
+
+namespace {
+#if GRANCOH_PACKED
+struct P2 {
+  __m128d m;
+  explicit P2(__m128d a) : m(a) {}
+};
+inline P2 all2(double a) { return P2(_mm_set1_pd(a)); }
+inline P2 load2(const double *p) { return P2(_mm_load_pd(p)); }
+inline P2 pick2(double a0, double a1) { return P2(_mm_set_pd(a1, a0)); }
+inline void store2(double *p, P2 a) { _mm_store_pd(p, a.m); }
+inline P2 operator+(P2 a, P2 b) { return P2(_mm_add_pd(a.m, b.m)); }
+inline P2 operator-(P2 a, P2 b) { return P2(_mm_sub_pd(a.m, b.m)); }
+inline P2 operator*(P2 a, P2 b) { return P2(_mm_mul_pd(a.m, b.m)); }
+inline P2 operator/(P2 a, P2 b) { return P2(_mm_div_pd(a.m, b.m)); }
+inline P2 operator-(P2 a) { return P2(_mm_xor_pd(a.m, _mm_set1_pd(-0.0))); }
+inline P2 sqrt2(P2 a) { return P2(_mm_sqrt_pd(a.m)); }
+inline P2 fabs2(P2 a) { return P2(_mm_andnot_pd(_mm_set1_pd(-0.0), a.m)); }
+// a < b ? a : b per lane, as minpd defines it
+inline P2 min2(P2 a, P2 b) { return P2(_mm_min_pd(a.m, b.m)); }
+#endif
+
+// the active pairs of one atom i (structure of arrays, padded to an even count)
+struct PairRow {
+  int cap = 0;
+  std::vector<double> store;
+  std::vector<int> jstore;
+  std::vector<const PairGranHookeCohesive::Param *> pstore;
+  double *delx, *dely, *delz, *rsq, *radj, *delta;    // inputs, and the gap for the checks
+  double *fx, *fy, *fz, *tix, *tiy, *tiz, *tjx, *tjy, *tjz;    // outputs
+  int *j;
+  const PairGranHookeCohesive::Param **p;
+  static constexpr int NARRAYS = 15;
+
+  void reserve(int n)
+  {
+    if (n <= cap) return;
+    cap = n + (n & 1) + 16;
+    store.assign((size_t) NARRAYS * cap + 2, 0.0);
+    jstore.assign(cap, 0);
+    pstore.assign(cap, nullptr);
+    double *base = store.data();
+    if (reinterpret_cast<uintptr_t>(base) & 15) base++;    // 16-byte aligned arrays
+    double **const arrays[NARRAYS] = {&delx, &dely, &delz, &rsq, &radj, &delta, &fx, &fy,
+                                      &fz, &tix, &tiy, &tiz, &tjx, &tjy, &tjz};
+    for (int k = 0; k < NARRAYS; k++) *arrays[k] = base + (size_t) k * cap;
+    j = jstore.data();
+    p = pstore.data();
+  }
+};
+
+#if GRANCOH_PACKED
+/* contact forces of the n (even) pairs in row: radi, vi, wi (R_i w_i) belong to atom i;
+   returns true if a pair needs the coincidence or overlap check */
+template <int DASHPOT, int FRICTION>
+inline bool packed_contacts(PairRow &row, int n, double radi, const Vec3 &vi, const Vec3 &wi,
+                            const Vec3 *v, const Vec3 *omega, double coincident2, double warn)
+{
+  constexpr int VEL = DASHPOT || FRICTION;
+  const P2 zero(_mm_setzero_pd());
+  const P2 ri = all2(radi), half = all2(0.5), one = all2(1.0), negwarn = all2(-warn),
+           cf2 = all2(coincident2);
+  __m128d bad = _mm_setzero_pd();
+  for (int k = 0; k < n; k += 2) {
+    const int j0 = row.j[k], j1 = row.j[k + 1];
+    const PairGranHookeCohesive::Param &p0 = *row.p[k], &p1 = *row.p[k + 1];
+    const P2 rsq = load2(row.rsq + k), radj = load2(row.radj + k);
+    const P2 radsum = ri + radj;
+    bad = _mm_or_pd(bad, _mm_cmple_pd(rsq.m, (cf2 * radsum * radsum).m));
+    const P2 r = sqrt2(rsq);
+    const P2 rinv = one / r;
+    const P2 n0 = load2(row.delx + k) * rinv, n1 = load2(row.dely + k) * rinv,
+             n2 = load2(row.delz + k) * rinv;
+    const P2 delta = r - radsum;
+    bad = _mm_or_pd(bad, _mm_cmplt_pd(delta.m, (negwarn * radsum).m));
+    store2(row.delta + k, delta);
+
+    P2 fn = -pick2(p0.kn, p1.kn) * delta;
+    P2 ft0 = zero, ft1 = zero, ft2 = zero;
+    if (VEL) {
+      const P2 dv0 = all2(vi.x) - pick2(v[j0].x, v[j1].x);
+      const P2 dv1 = all2(vi.y) - pick2(v[j0].y, v[j1].y);
+      const P2 dv2 = all2(vi.z) - pick2(v[j0].z, v[j1].z);
+      const P2 vn = dv0 * n0 + dv1 * n1 + dv2 * n2;
+      if (DASHPOT) fn = fn - pick2(p0.gamman, p1.gamman) * vn;
+      if (FRICTION) {
+        const P2 w0 = all2(wi.x) + radj * pick2(omega[j0].x, omega[j1].x);
+        const P2 w1 = all2(wi.y) + radj * pick2(omega[j0].y, omega[j1].y);
+        const P2 w2 = all2(wi.z) + radj * pick2(omega[j0].z, omega[j1].z);
+        const P2 vt0 = dv0 - vn * n0 - (w1 * n2 - w2 * n1);
+        const P2 vt1 = dv1 - vn * n1 - (w2 * n0 - w0 * n2);
+        const P2 vt2 = dv2 - vn * n2 - (w0 * n1 - w1 * n0);
+        const P2 vtsq = vt0 * vt0 + vt1 * vt1 + vt2 * vt2;
+        const __m128d slide = _mm_cmpgt_pd(vtsq.m, zero.m);
+        const P2 vt = sqrt2(vtsq);
+        const P2 fvisc = pick2(p0.gammas, p1.gammas) * vt;
+        const P2 fcoul = pick2(p0.mu, p1.mu) * fabs2(fn);
+        const P2 fmag = min2(fcoul, fvisc);
+        // lanes that do not slide divide by 1 and are then zeroed, as Contact leaves them
+        const P2 vtd(_mm_or_pd(_mm_and_pd(slide, vt.m), _mm_andnot_pd(slide, one.m)));
+        const P2 scale = -fmag / vtd;
+        ft0 = P2(_mm_and_pd(slide, (scale * vt0).m));
+        ft1 = P2(_mm_and_pd(slide, (scale * vt1).m));
+        ft2 = P2(_mm_and_pd(slide, (scale * vt2).m));
+      }
+    }
+    store2(row.fx + k, fn * n0 + ft0);
+    store2(row.fy + k, fn * n1 + ft1);
+    store2(row.fz + k, fn * n2 + ft2);
+    if (FRICTION) {
+      const P2 cx = n1 * ft2 - n2 * ft1;
+      const P2 cy = n2 * ft0 - n0 * ft2;
+      const P2 cz = n0 * ft1 - n1 * ft0;
+      const P2 li = ri + half * delta;
+      const P2 lj = radj + half * delta;
+      store2(row.tix + k, li * cx);
+      store2(row.tiy + k, li * cy);
+      store2(row.tiz + k, li * cz);
+      store2(row.tjx + k, lj * cx);
+      store2(row.tjy + k, lj * cy);
+      store2(row.tjz + k, lj * cz);
+    }
+  }
+  return _mm_movemask_pd(bad) != 0;
+}
+#endif
+}    // namespace
+
 /* ---------------------------------------------------------------------- */
 
 PairGranHookeCohesive::PairGranHookeCohesive(LAMMPS *lmp) : Pair(lmp)
@@ -435,6 +576,101 @@ void PairGranHookeCohesive::eval()
 
   const bool stats = EVFLAG && eflag_global;
   double tally[NSTATS] = {0.0, 0.0, 0.0, 0.0, 0.0};
+
+#if GRANCOH_PACKED
+  // steps without energy or virial: the packed kernel; the scalar loop below does the rest
+  if (!EVFLAG) {
+    PairRow row;    // a few kB, grown to the longest neighbor row
+    const double coincident2 = COINCIDENT * COINCIDENT;
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      const double xi = x[i].x, yi = x[i].y, zi = x[i].z;
+      const double radi = radius[i];
+      const Param *_noalias const prow = params + type[i] * np1;
+      const int *_noalias const jlist = firstneigh[i];
+      const int jnum = numneigh[i];
+      if (jnum + 1 > row.cap) row.reserve(jnum + 1);
+
+      // 1. the pairs within reach, in list order
+      int n = 0;
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double delx = xi - x[j].x;
+        const double dely = yi - x[j].y;
+        const double delz = zi - x[j].z;
+        const double rsq = delx * delx + dely * dely + delz * delz;
+        const double radj = radius[j];
+        const Param *const p = prow + type[j];
+        const double reach = ATTRACT ? radi + radj + p->range : radi + radj;
+        if (rsq >= reach * reach) continue;
+        row.delx[n] = delx;
+        row.dely[n] = dely;
+        row.delz[n] = delz;
+        row.rsq[n] = rsq;
+        row.radj[n] = radj;
+        row.j[n] = j;
+        row.p[n] = p;
+        n++;
+      }
+      if (n == 0) continue;
+      if (n & 1) {    // the spare lane repeats the last pair
+        row.delx[n] = row.delx[n - 1];
+        row.dely[n] = row.dely[n - 1];
+        row.delz[n] = row.delz[n - 1];
+        row.rsq[n] = row.rsq[n - 1];
+        row.radj[n] = row.radj[n - 1];
+        row.j[n] = row.j[n - 1];
+        row.p[n] = row.p[n - 1];
+      }
+
+      // 2. their forces, two at a time
+      Vec3 vi = {0.0, 0.0, 0.0}, wi = {0.0, 0.0, 0.0};
+      if (VEL) vi = v[i];
+      if (FRICTION) wi = {radi * omega[i].x, radi * omega[i].y, radi * omega[i].z};
+      const bool check = packed_contacts<DASHPOT, FRICTION>(row, n + (n & 1), radi, vi, wi, v,
+                                                            omega, coincident2, warn);
+
+      // 3. the sums, in list order
+      double fxi = 0.0, fyi = 0.0, fzi = 0.0, txi = 0.0, tyi = 0.0, tzi = 0.0;
+      for (int k = 0; k < n; k++) {
+        const int j = row.j[k];
+        if (check) {
+          const double radsum = radi + row.radj[k];
+          if (row.rsq[k] <= coincident2 * radsum * radsum) coincident(i, j);
+          if (row.delta[k] < -warn * radsum) check_overlap(i, j, row.delta[k], radsum);
+        }
+        fxi += row.fx[k];
+        fyi += row.fy[k];
+        fzi += row.fz[k];
+        const bool jown = NEWTON_PAIR || j < nlocal;
+        if (jown) {
+          f[j].x -= row.fx[k];
+          f[j].y -= row.fy[k];
+          f[j].z -= row.fz[k];
+        }
+        if (FRICTION) {
+          txi -= row.tix[k];
+          tyi -= row.tiy[k];
+          tzi -= row.tiz[k];
+          if (jown) {
+            torque[j].x -= row.tjx[k];
+            torque[j].y -= row.tjy[k];
+            torque[j].z -= row.tjz[k];
+          }
+        }
+      }
+      f[i].x += fxi;
+      f[i].y += fyi;
+      f[i].z += fzi;
+      if (FRICTION) {
+        torque[i].x += txi;
+        torque[i].y += tyi;
+        torque[i].z += tzi;
+      }
+    }
+    return;
+  }
+#endif
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
