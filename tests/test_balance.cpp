@@ -174,6 +174,34 @@ TEST_P(Cluster, VirialAndStressAtomMatchThePairSum)
   }
 }
 
+// Steps that tally energy run the scalar loop, the others the packed one: a run that tallies
+// energy on every step must follow the same trajectory, bit for bit, as one that never does.
+TEST_P(Cluster, EnergyStepsAndPlainStepsFollowTheSameTrajectory)
+{
+  const int dim = GetParam();
+  for (const Coeffs &c : {ALL_TERMS, Coeffs{5e3, 0, 0.05, 0, 0}, Coeffs{5e3, 20.0, 0, 30.0, 0.5}}) {
+    std::vector<Vec> x[2], w[2];
+    for (int pass = 0; pass < 2; pass++) {
+      Lammps L;
+      const auto bodies = random_cluster(L, dim, 5, 21, true);
+      L.cmds({"pair_style gran/hooke/cohesive", c.pair_coeff(), "compute pe all pe",
+              "thermo_style custom step c_pe", pass == 0 ? "thermo 1" : "thermo 0",
+              "fix 1 all nve/sphere" + std::string(dim == 2 ? " disc" : ""), "timestep 0.001"});
+      if (dim == 2) L.cmd("fix 2 all enforce2d");
+      L.cmd("run 150 post no");
+      for (int tag = 1; tag <= static_cast<int>(bodies.size()); tag++) {
+        x[pass].push_back(L.position(tag));
+        w[pass].push_back(L.vec_of(L.lmp->atom->omega, tag));
+      }
+    }
+    for (size_t i = 0; i < x[0].size(); i++)
+      for (int k = 0; k < 3; k++) {
+        EXPECT_EQ(x[0][i][k], x[1][i][k]) << "atom " << i + 1 << " kn " << c.kn << " mu " << c.mu;
+        EXPECT_EQ(w[0][i][k], w[1][i][k]) << "atom " << i + 1;
+      }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Dim, Cluster, ::testing::Values(2, 3),
                          [](const auto &info) { return std::to_string(info.param) + "d"; });
 
