@@ -507,7 +507,7 @@ void PairGranHookeCohesive::check_timestep()
   if (worst > DT_WARN)
     error->warning(FLERR, "Pair gran/hooke/cohesive: timestep {} is {:.3g} of the shortest contact "
                    "period {:.4g} (types {} {}, kn {}, lightest mass {}); keep it below {} of the "
-                   "period for accuracy (Verlet is unstable above 1/pi)",
+                   "period for accuracy (a lone pair turns unstable at 1/pi, a dense packing near 0.18)",
                    dt, worst, period, wi, wj, kn[wi][wj], MIN(minmass[wi], minmass[wj]), DT_WARN);
   if (worst_damp > 1.0)
     error->warning(FLERR, "Pair gran/hooke/cohesive: timestep {} exceeds the dashpot relaxation "
