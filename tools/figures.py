@@ -49,7 +49,7 @@ def trace(args):
     axes[-1].set_xlabel("time")
     axes[0].set_title(args.title or "wall stress (triangles: detected slips)", fontsize=10)
     fig.tight_layout()
-    fig.savefig(args.output, dpi=110)
+    fig.savefig(args.output, dpi=args.dpi)
 
 
 def read_chunks(path):
@@ -85,7 +85,7 @@ def layers(args):
     ax.set_ylabel(f"row above the wall  +  vx / {scale:.3g}")
     ax.set_title("horizontal velocity of each row (row 1 touches the wall)", fontsize=10)
     fig.tight_layout()
-    fig.savefig(args.output, dpi=110)
+    fig.savefig(args.output, dpi=args.dpi)
 
 
 def friction(args):
@@ -110,7 +110,7 @@ def friction(args):
     ax.legend(fontsize=8)
     ax.grid(True, which="both", lw=0.3)
     fig.tight_layout()
-    fig.savefig(args.output, dpi=110)
+    fig.savefig(args.output, dpi=args.dpi)
 
 
 def snapshots(args):
@@ -126,7 +126,7 @@ def snapshots(args):
         ax.set_title(title, fontsize=9)
         ax.axis("off")
     fig.tight_layout()
-    fig.savefig(args.output, dpi=110)
+    fig.savefig(args.output, dpi=args.dpi)
 
 
 def main():
@@ -155,6 +155,8 @@ def main():
     a.add_argument("files", nargs="+")
     a.add_argument("--titles", nargs="+")
     a.add_argument("-o", "--output", required=True)
+    for a in sub.choices.values():
+        a.add_argument("--dpi", type=int, default=100)
     args = ap.parse_args()
     {"trace": trace, "layers": layers, "friction": friction, "snapshots": snapshots}[args.what](args)
     print(args.output)

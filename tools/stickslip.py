@@ -5,6 +5,7 @@ Library:  events(t, s), summary(t, s), fit_friction(p, tau), load_wall(path)
 CLI:
   tools/stickslip.py RUN.wall.dat [...]          one summary line per file (--json for JSON)
   tools/stickslip.py --table DIR [...] [-o CSV]  a sweep's runs (tools/sweep folders) as CSV
+                                                 (smoothing scaled by sqrt(mass) of each run)
   tools/stickslip.py --fit CSV [--x p --y mean]  fit mean shear = a + b p over CSV rows
 
 An event (a slip) is a peak of the shear stress followed by a fall of more than `drop`
@@ -131,9 +132,11 @@ def run_table(folders, drop, tmin, smooth=0.1):
                 continue
             params = json.load(open(os.path.join(sub, "params.json")))
             d = load_wall(wall)
+            # the ringing after a slip has the contact period, which grows as sqrt(mass)
+            width = smooth * math.sqrt(float(params.get("mass", 1.0)))
             row = {"run": os.path.relpath(sub, os.path.dirname(top.rstrip("/")) or ".")}
             row.update(params)
-            row.update(summary(d["time"], d["shear"], drop, tmin, d.get("normal"), smooth))
+            row.update(summary(d["time"], d["shear"], drop, tmin, d.get("normal"), width))
             wallclock = open(os.path.join(sub, "done")).read().split()[0]
             row["wallclock_s"] = float(wallclock)
             rows.append(row)
