@@ -9,6 +9,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
@@ -44,8 +45,11 @@ constexpr double COINCIDENT = 1.0e-10;
 
 /* force of one active pair on atom i; shared by the kernel and single()
    fn: normal force (positive pushes i away from j), ft: shear force,
-   pdash/pfric: power dissipated by the dashpot and by the shear friction */
-template <int DASHPOT, int FRICTION> struct Contact {
+   pdash/pfric: power dissipated by the dashpot and by the shear friction
+   PLANAR: 2D, where LAMMPS keeps z, v_z, w_x, w_y at zero (fix enforce2d):
+   n[2], dv[2], wsum[0], wsum[1] are not read and ft[2] is zero; the terms
+   left out are exact zeros, so the result is the 3D one bit for bit */
+template <int DASHPOT, int FRICTION, int PLANAR> struct Contact {
   double fn, ft[3], pdash, pfric;
 
   inline Contact(const PairGranHookeCohesive::Param &p, const double n[3], double delta,
@@ -53,7 +57,10 @@ template <int DASHPOT, int FRICTION> struct Contact {
   {
     fn = -p.kn * delta;
     double vn = 0.0;
-    if (DASHPOT || FRICTION) vn = dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2];
+    if (DASHPOT || FRICTION) {
+      vn = dv[0] * n[0] + dv[1] * n[1];
+      if (!PLANAR) vn += dv[2] * n[2];
+    }
     pdash = pfric = 0.0;
     if (DASHPOT) {
       fn -= p.gamman * vn;
@@ -62,10 +69,17 @@ template <int DASHPOT, int FRICTION> struct Contact {
     ft[0] = ft[1] = ft[2] = 0.0;
     if (FRICTION) {
       // sliding velocity at the contact point: dv - vn n - (R_i w_i + R_j w_j) x n
-      const double vt0 = dv[0] - vn * n[0] - (wsum[1] * n[2] - wsum[2] * n[1]);
-      const double vt1 = dv[1] - vn * n[1] - (wsum[2] * n[0] - wsum[0] * n[2]);
-      const double vt2 = dv[2] - vn * n[2] - (wsum[0] * n[1] - wsum[1] * n[0]);
-      const double vtsq = vt0 * vt0 + vt1 * vt1 + vt2 * vt2;
+      double vt0, vt1, vt2 = 0.0, vtsq;
+      if (PLANAR) {
+        vt0 = dv[0] - vn * n[0] + wsum[2] * n[1];
+        vt1 = dv[1] - vn * n[1] - wsum[2] * n[0];
+        vtsq = vt0 * vt0 + vt1 * vt1;
+      } else {
+        vt0 = dv[0] - vn * n[0] - (wsum[1] * n[2] - wsum[2] * n[1]);
+        vt1 = dv[1] - vn * n[1] - (wsum[2] * n[0] - wsum[0] * n[2]);
+        vt2 = dv[2] - vn * n[2] - (wsum[0] * n[1] - wsum[1] * n[0]);
+        vtsq = vt0 * vt0 + vt1 * vt1 + vt2 * vt2;
+      }
       if (vtsq > 0.0) {
         const double vt = sqrt(vtsq);
         // the smaller of the two, as fmin() gives it for numbers: inline, where a call to
@@ -75,7 +89,7 @@ template <int DASHPOT, int FRICTION> struct Contact {
         const double scale = -fmag / vt;
         ft[0] = scale * vt0;
         ft[1] = scale * vt1;
-        ft[2] = scale * vt2;
+        if (!PLANAR) ft[2] = scale * vt2;
         pfric = fmag * vt;
       }
     }
@@ -149,8 +163,8 @@ struct PairRow {
 
 #if GRANCOH_PACKED
 /* contact forces of the n (even) pairs in row: radi, vi, wi (R_i w_i) belong to atom i;
-   returns true if a pair needs the coincidence or overlap check */
-template <int DASHPOT, int FRICTION>
+   returns true if a pair needs the coincidence or overlap check; PLANAR as in Contact */
+template <int DASHPOT, int FRICTION, int PLANAR>
 inline bool packed_contacts(PairRow &row, int n, double radi, const Vec3 &vi, const Vec3 &wi,
                             const Vec3 *v, const Vec3 *omega, double coincident2, double warn)
 {
@@ -167,8 +181,8 @@ inline bool packed_contacts(PairRow &row, int n, double radi, const Vec3 &vi, co
     bad = _mm_or_pd(bad, _mm_cmple_pd(rsq.m, (cf2 * radsum * radsum).m));
     const P2 r = sqrt2(rsq);
     const P2 rinv = one / r;
-    const P2 n0 = load2(row.delx + k) * rinv, n1 = load2(row.dely + k) * rinv,
-             n2 = load2(row.delz + k) * rinv;
+    const P2 n0 = load2(row.delx + k) * rinv, n1 = load2(row.dely + k) * rinv;
+    const P2 n2 = PLANAR ? zero : load2(row.delz + k) * rinv;
     const P2 delta = r - radsum;
     bad = _mm_or_pd(bad, _mm_cmplt_pd(delta.m, (negwarn * radsum).m));
     store2(row.delta + k, delta);
@@ -178,17 +192,24 @@ inline bool packed_contacts(PairRow &row, int n, double radi, const Vec3 &vi, co
     if (VEL) {
       const P2 dv0 = all2(vi.x) - pick2(v[j0].x, v[j1].x);
       const P2 dv1 = all2(vi.y) - pick2(v[j0].y, v[j1].y);
-      const P2 dv2 = all2(vi.z) - pick2(v[j0].z, v[j1].z);
-      const P2 vn = dv0 * n0 + dv1 * n1 + dv2 * n2;
+      const P2 dv2 = PLANAR ? zero : all2(vi.z) - pick2(v[j0].z, v[j1].z);
+      const P2 vn = PLANAR ? dv0 * n0 + dv1 * n1 : dv0 * n0 + dv1 * n1 + dv2 * n2;
       if (DASHPOT) fn = fn - pick2(p0.gamman, p1.gamman) * vn;
       if (FRICTION) {
-        const P2 w0 = all2(wi.x) + radj * pick2(omega[j0].x, omega[j1].x);
-        const P2 w1 = all2(wi.y) + radj * pick2(omega[j0].y, omega[j1].y);
         const P2 w2 = all2(wi.z) + radj * pick2(omega[j0].z, omega[j1].z);
-        const P2 vt0 = dv0 - vn * n0 - (w1 * n2 - w2 * n1);
-        const P2 vt1 = dv1 - vn * n1 - (w2 * n0 - w0 * n2);
-        const P2 vt2 = dv2 - vn * n2 - (w0 * n1 - w1 * n0);
-        const P2 vtsq = vt0 * vt0 + vt1 * vt1 + vt2 * vt2;
+        P2 vt0 = zero, vt1 = zero, vt2 = zero, vtsq = zero;
+        if (PLANAR) {
+          vt0 = dv0 - vn * n0 + w2 * n1;
+          vt1 = dv1 - vn * n1 - w2 * n0;
+          vtsq = vt0 * vt0 + vt1 * vt1;
+        } else {
+          const P2 w0 = all2(wi.x) + radj * pick2(omega[j0].x, omega[j1].x);
+          const P2 w1 = all2(wi.y) + radj * pick2(omega[j0].y, omega[j1].y);
+          vt0 = dv0 - vn * n0 - (w1 * n2 - w2 * n1);
+          vt1 = dv1 - vn * n1 - (w2 * n0 - w0 * n2);
+          vt2 = dv2 - vn * n2 - (w0 * n1 - w1 * n0);
+          vtsq = vt0 * vt0 + vt1 * vt1 + vt2 * vt2;
+        }
         const __m128d slide = _mm_cmpgt_pd(vtsq.m, zero.m);
         const P2 vt = sqrt2(vtsq);
         const P2 fvisc = pick2(p0.gammas, p1.gammas) * vt;
@@ -199,24 +220,26 @@ inline bool packed_contacts(PairRow &row, int n, double radi, const Vec3 &vi, co
         const P2 scale = -fmag / vtd;
         ft0 = P2(_mm_and_pd(slide, (scale * vt0).m));
         ft1 = P2(_mm_and_pd(slide, (scale * vt1).m));
-        ft2 = P2(_mm_and_pd(slide, (scale * vt2).m));
+        if (!PLANAR) ft2 = P2(_mm_and_pd(slide, (scale * vt2).m));
       }
     }
     store2(row.fx + k, fn * n0 + ft0);
     store2(row.fy + k, fn * n1 + ft1);
-    store2(row.fz + k, fn * n2 + ft2);
+    if (!PLANAR) store2(row.fz + k, fn * n2 + ft2);
     if (FRICTION) {
-      const P2 cx = n1 * ft2 - n2 * ft1;
-      const P2 cy = n2 * ft0 - n0 * ft2;
       const P2 cz = n0 * ft1 - n1 * ft0;
       const P2 li = ri + half * delta;
       const P2 lj = radj + half * delta;
-      store2(row.tix + k, li * cx);
-      store2(row.tiy + k, li * cy);
       store2(row.tiz + k, li * cz);
-      store2(row.tjx + k, lj * cx);
-      store2(row.tjy + k, lj * cy);
       store2(row.tjz + k, lj * cz);
+      if (!PLANAR) {
+        const P2 cx = n1 * ft2 - n2 * ft1;
+        const P2 cy = n2 * ft0 - n0 * ft2;
+        store2(row.tix + k, li * cx);
+        store2(row.tiy + k, li * cy);
+        store2(row.tjx + k, lj * cx);
+        store2(row.tjy + k, lj * cy);
+      }
     }
   }
   return _mm_movemask_pd(bad) != 0;
@@ -517,26 +540,35 @@ void PairGranHookeCohesive::check_timestep()
 
 /* ---------------------------------------------------------------------- */
 
-template <int DASHPOT, int ATTRACT, int FRICTION>
+template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR>
 void PairGranHookeCohesive::set_kernels()
 {
-  kernel[0] = &PairGranHookeCohesive::eval<DASHPOT, ATTRACT, FRICTION, 0, 0>;
-  kernel[1] = &PairGranHookeCohesive::eval<DASHPOT, ATTRACT, FRICTION, 0, 1>;
-  kernel[2] = &PairGranHookeCohesive::eval<DASHPOT, ATTRACT, FRICTION, 1, 0>;
-  kernel[3] = &PairGranHookeCohesive::eval<DASHPOT, ATTRACT, FRICTION, 1, 1>;
+  kernel[0] = &PairGranHookeCohesive::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 0>;
+  kernel[1] = &PairGranHookeCohesive::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 1>;
+  kernel[2] = &PairGranHookeCohesive::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 0>;
+  kernel[3] = &PairGranHookeCohesive::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 1>;
 }
 
+// the kernel for the terms in use and the dimension (2D: the planar kernel)
 void PairGranHookeCohesive::pick_kernels()
 {
+  if (domain->dimension == 2)
+    pick_terms<1>();
+  else
+    pick_terms<0>();
+}
+
+template <int PLANAR> void PairGranHookeCohesive::pick_terms()
+{
   switch (dashpot_on * 4 + attract_on * 2 + friction_on) {
-    case 0: set_kernels<0, 0, 0>(); break;
-    case 1: set_kernels<0, 0, 1>(); break;
-    case 2: set_kernels<0, 1, 0>(); break;
-    case 3: set_kernels<0, 1, 1>(); break;
-    case 4: set_kernels<1, 0, 0>(); break;
-    case 5: set_kernels<1, 0, 1>(); break;
-    case 6: set_kernels<1, 1, 0>(); break;
-    default: set_kernels<1, 1, 1>(); break;
+    case 0: set_kernels<0, 0, 0, PLANAR>(); break;
+    case 1: set_kernels<0, 0, 1, PLANAR>(); break;
+    case 2: set_kernels<0, 1, 0, PLANAR>(); break;
+    case 3: set_kernels<0, 1, 1, PLANAR>(); break;
+    case 4: set_kernels<1, 0, 0, PLANAR>(); break;
+    case 5: set_kernels<1, 0, 1, PLANAR>(); break;
+    case 6: set_kernels<1, 1, 0, PLANAR>(); break;
+    default: set_kernels<1, 1, 1, PLANAR>(); break;
   }
 }
 
@@ -552,9 +584,12 @@ void PairGranHookeCohesive::compute(int eflag, int vflag)
 
 /* ----------------------------------------------------------------------
    the force kernel; terms that are off compile away with their memory traffic
+   PLANAR (dimension 2): x, y forces and the z torque only; LAMMPS keeps z,
+   v_z, w_x, w_y at zero in 2D (fix enforce2d), so this is the 3D kernel
+   with its exact zeros left out: the same numbers, bit for bit
 ------------------------------------------------------------------------- */
 
-template <int DASHPOT, int ATTRACT, int FRICTION, int EVFLAG, int NEWTON_PAIR>
+template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, int EVFLAG, int NEWTON_PAIR>
 void PairGranHookeCohesive::eval()
 {
   constexpr int VEL = DASHPOT || FRICTION;
@@ -580,11 +615,11 @@ void PairGranHookeCohesive::eval()
 #if GRANCOH_PACKED
   // steps without energy or virial: the packed kernel; the scalar loop below does the rest
   if (!EVFLAG) {
-    PairRow row;    // a few kB, grown to the longest neighbor row
+    PairRow row;
     const double coincident2 = COINCIDENT * COINCIDENT;
     for (int ii = 0; ii < inum; ii++) {
       const int i = ilist[ii];
-      const double xi = x[i].x, yi = x[i].y, zi = x[i].z;
+      const double xi = x[i].x, yi = x[i].y, zi = PLANAR ? 0.0 : x[i].z;
       const double radi = radius[i];
       const Param *_noalias const prow = params + type[i] * np1;
       const int *_noalias const jlist = firstneigh[i];
@@ -597,15 +632,16 @@ void PairGranHookeCohesive::eval()
         const int j = jlist[jj] & NEIGHMASK;
         const double delx = xi - x[j].x;
         const double dely = yi - x[j].y;
-        const double delz = zi - x[j].z;
-        const double rsq = delx * delx + dely * dely + delz * delz;
+        const double delz = PLANAR ? 0.0 : zi - x[j].z;
+        double rsq = delx * delx + dely * dely;
+        if (!PLANAR) rsq += delz * delz;
         const double radj = radius[j];
         const Param *const p = prow + type[j];
         const double reach = ATTRACT ? radi + radj + p->range : radi + radj;
         if (rsq >= reach * reach) continue;
         row.delx[n] = delx;
         row.dely[n] = dely;
-        row.delz[n] = delz;
+        if (!PLANAR) row.delz[n] = delz;
         row.rsq[n] = rsq;
         row.radj[n] = radj;
         row.j[n] = j;
@@ -616,7 +652,7 @@ void PairGranHookeCohesive::eval()
       if (n & 1) {    // the spare lane repeats the last pair
         row.delx[n] = row.delx[n - 1];
         row.dely[n] = row.dely[n - 1];
-        row.delz[n] = row.delz[n - 1];
+        if (!PLANAR) row.delz[n] = row.delz[n - 1];
         row.rsq[n] = row.rsq[n - 1];
         row.radj[n] = row.radj[n - 1];
         row.j[n] = row.j[n - 1];
@@ -627,8 +663,8 @@ void PairGranHookeCohesive::eval()
       Vec3 vi = {0.0, 0.0, 0.0}, wi = {0.0, 0.0, 0.0};
       if (VEL) vi = v[i];
       if (FRICTION) wi = {radi * omega[i].x, radi * omega[i].y, radi * omega[i].z};
-      const bool check = packed_contacts<DASHPOT, FRICTION>(row, n + (n & 1), radi, vi, wi, v,
-                                                            omega, coincident2, warn);
+      const bool check = packed_contacts<DASHPOT, FRICTION, PLANAR>(
+          row, n + (n & 1), radi, vi, wi, v, omega, coincident2, warn);
 
       // 3. the sums, in list order
       double fxi = 0.0, fyi = 0.0, fzi = 0.0, txi = 0.0, tyi = 0.0, tzi = 0.0;
@@ -641,30 +677,34 @@ void PairGranHookeCohesive::eval()
         }
         fxi += row.fx[k];
         fyi += row.fy[k];
-        fzi += row.fz[k];
+        if (!PLANAR) fzi += row.fz[k];
         const bool jown = NEWTON_PAIR || j < nlocal;
         if (jown) {
           f[j].x -= row.fx[k];
           f[j].y -= row.fy[k];
-          f[j].z -= row.fz[k];
+          if (!PLANAR) f[j].z -= row.fz[k];
         }
         if (FRICTION) {
-          txi -= row.tix[k];
-          tyi -= row.tiy[k];
           tzi -= row.tiz[k];
-          if (jown) {
-            torque[j].x -= row.tjx[k];
-            torque[j].y -= row.tjy[k];
-            torque[j].z -= row.tjz[k];
+          if (jown) torque[j].z -= row.tjz[k];
+          if (!PLANAR) {
+            txi -= row.tix[k];
+            tyi -= row.tiy[k];
+            if (jown) {
+              torque[j].x -= row.tjx[k];
+              torque[j].y -= row.tjy[k];
+            }
           }
         }
       }
       f[i].x += fxi;
       f[i].y += fyi;
-      f[i].z += fzi;
+      if (!PLANAR) f[i].z += fzi;
       if (FRICTION) {
-        torque[i].x += txi;
-        torque[i].y += tyi;
+        if (!PLANAR) {
+          torque[i].x += txi;
+          torque[i].y += tyi;
+        }
         torque[i].z += tzi;
       }
     }
@@ -674,7 +714,7 @@ void PairGranHookeCohesive::eval()
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const double xi = x[i].x, yi = x[i].y, zi = x[i].z;
+    const double xi = x[i].x, yi = x[i].y, zi = PLANAR ? 0.0 : x[i].z;
     const double radi = radius[i];
     const Param *_noalias const prow = params + type[i] * np1;
     const int *_noalias const jlist = firstneigh[i];
@@ -685,8 +725,9 @@ void PairGranHookeCohesive::eval()
       const int j = jlist[jj] & NEIGHMASK;
       const double delx = xi - x[j].x;
       const double dely = yi - x[j].y;
-      const double delz = zi - x[j].z;
-      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double delz = PLANAR ? 0.0 : zi - x[j].z;
+      double rsq = delx * delx + dely * dely;
+      if (!PLANAR) rsq += delz * delz;
       const double radj = radius[j];
       const double radsum = radi + radj;
       const Param &p = prow[type[j]];
@@ -696,7 +737,7 @@ void PairGranHookeCohesive::eval()
       if (rsq <= COINCIDENT * COINCIDENT * radsum * radsum) coincident(i, j);
       const double r = sqrt(rsq);
       const double rinv = 1.0 / r;
-      const double n[3] = {delx * rinv, dely * rinv, delz * rinv};
+      const double n[3] = {delx * rinv, dely * rinv, PLANAR ? 0.0 : delz * rinv};
       const double delta = r - radsum;
       if (delta < -warn * radsum) check_overlap(i, j, delta, radsum);
 
@@ -704,42 +745,46 @@ void PairGranHookeCohesive::eval()
       if (VEL) {
         dv[0] = v[i].x - v[j].x;
         dv[1] = v[i].y - v[j].y;
-        dv[2] = v[i].z - v[j].z;
+        if (!PLANAR) dv[2] = v[i].z - v[j].z;
       }
       if (FRICTION) {
-        wsum[0] = radi * omega[i].x + radj * omega[j].x;
-        wsum[1] = radi * omega[i].y + radj * omega[j].y;
+        if (!PLANAR) {
+          wsum[0] = radi * omega[i].x + radj * omega[j].x;
+          wsum[1] = radi * omega[i].y + radj * omega[j].y;
+        }
         wsum[2] = radi * omega[i].z + radj * omega[j].z;
       }
-      const Contact<DASHPOT, FRICTION> c(p, n, delta, dv, wsum);
+      const Contact<DASHPOT, FRICTION, PLANAR> c(p, n, delta, dv, wsum);
 
       const double fx = c.fn * n[0] + c.ft[0];
       const double fy = c.fn * n[1] + c.ft[1];
-      const double fz = c.fn * n[2] + c.ft[2];
+      const double fz = PLANAR ? 0.0 : c.fn * n[2] + c.ft[2];
       fxi += fx;
       fyi += fy;
-      fzi += fz;
+      if (!PLANAR) fzi += fz;
       const bool jown = NEWTON_PAIR || j < nlocal;
       if (jown) {
         f[j].x -= fx;
         f[j].y -= fy;
-        f[j].z -= fz;
+        if (!PLANAR) f[j].z -= fz;
       }
 
       if (FRICTION) {
         // torque on i: -(R_i + delta/2) n x F_t; on j: -(R_j + delta/2) n x F_t
-        const double cx = n[1] * c.ft[2] - n[2] * c.ft[1];
-        const double cy = n[2] * c.ft[0] - n[0] * c.ft[2];
         const double cz = n[0] * c.ft[1] - n[1] * c.ft[0];
         const double li = radi + 0.5 * delta;
-        txi -= li * cx;
-        tyi -= li * cy;
+        const double lj = radj + 0.5 * delta;
         tzi -= li * cz;
-        if (jown) {
-          const double lj = radj + 0.5 * delta;
-          torque[j].x -= lj * cx;
-          torque[j].y -= lj * cy;
-          torque[j].z -= lj * cz;
+        if (jown) torque[j].z -= lj * cz;
+        if (!PLANAR) {
+          const double cx = n[1] * c.ft[2] - n[2] * c.ft[1];
+          const double cy = n[2] * c.ft[0] - n[0] * c.ft[2];
+          txi -= li * cx;
+          tyi -= li * cy;
+          if (jown) {
+            torque[j].x -= lj * cx;
+            torque[j].y -= lj * cy;
+          }
         }
       }
 
@@ -759,10 +804,12 @@ void PairGranHookeCohesive::eval()
 
     f[i].x += fxi;
     f[i].y += fyi;
-    f[i].z += fzi;
+    if (!PLANAR) f[i].z += fzi;
     if (FRICTION) {
-      torque[i].x += txi;
-      torque[i].y += tyi;
+      if (!PLANAR) {
+        torque[i].x += txi;
+        torque[i].y += tyi;
+      }
       torque[i].z += tzi;
     }
   }
@@ -825,7 +872,7 @@ double PairGranHookeCohesive::single(int i, int j, int itype, int jtype, double 
     for (int k = 0; k < 3; k++) dv[k] = atom->v[i][k] - atom->v[j][k];
   if (friction_on)
     for (int k = 0; k < 3; k++) wsum[k] = radi * atom->omega[i][k] + radj * atom->omega[j][k];
-  const Contact<1, 1> c(p, n, delta, dv, wsum);
+  const Contact<1, 1, 0> c(p, n, delta, dv, wsum);
 
   fforce = c.fn / r;
   svector[0] = c.fn;

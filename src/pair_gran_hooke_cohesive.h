@@ -60,8 +60,10 @@ class PairGranHookeCohesive : public Pair {
   void check_overlap(int, int, double, double);
   [[noreturn]] void coincident(int, int);
 
-  template <int DASHPOT, int ATTRACT, int FRICTION, int EVFLAG, int NEWTON_PAIR> void eval();
-  template <int DASHPOT, int ATTRACT, int FRICTION> void set_kernels();
+  template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, int EVFLAG, int NEWTON_PAIR>
+  void eval();
+  template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR> void set_kernels();
+  template <int PLANAR> void pick_terms();
 };
 
 }    // namespace LAMMPS_NS

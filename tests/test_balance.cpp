@@ -206,3 +206,53 @@ INSTANTIATE_TEST_SUITE_P(Dim, Cluster, ::testing::Values(2, 3),
                          [](const auto &info) { return std::to_string(info.param) + "d"; });
 
 }    // namespace
+
+namespace {
+
+// The 2D (planar) kernel leaves out z, v_z, w_x, w_y: on a planar configuration it must give the
+// forces and torques of the 3D kernel bit for bit, on energy steps (scalar loop) and plain steps.
+TEST(Planar, TwoDimensionalKernelMatchesTheThreeDimensionalOne)
+{
+  for (const Coeffs &c : {ALL_TERMS, Coeffs{5e3, 0, 0, 0, 0}, Coeffs{5e3, 20.0, 0, 30.0, 0.5}})
+    for (const bool energy : {false, true}) {
+      std::vector<Body> bodies;
+      std::vector<Vec> f[2], t[2];
+      for (int pass = 0; pass < 2; pass++) {
+        Lammps L;
+        if (pass == 0) {
+          bodies = random_cluster(L, 2, 6, 31, false);
+        } else {    // the same discs as spheres at z = 0 in a 3D box
+          L.cmds({"units lj", "atom_style sphere", "atom_modify map array", "dimension 3",
+                  "boundary f f f", "newton on", "comm_modify vel yes",
+                  "region box block 0 11.4 0 11.4 -0.5 0.5", "create_box 1 box"});
+          for (size_t k = 0; k < bodies.size(); k++) {
+            const Body &b = bodies[k];
+            const int tag = static_cast<int>(k + 1);
+            L.cmd("create_atoms 1 single " + num(b.x[0]) + " " + num(b.x[1]) + " 0 units box");
+            L.cmd("set atom " + std::to_string(tag) + " diameter " + num(2 * b.radius));
+            set_motion(L, tag, b.v, b.w);
+          }
+          L.cmd("set atom * mass 1.0");
+        }
+        L.cmds({"pair_style gran/hooke/cohesive", c.pair_coeff(), "compute pe all pe",
+                energy ? "thermo_style custom step c_pe" : "thermo_style custom step",
+                "run 0 post no"});
+        for (int tag = 1; tag <= static_cast<int>(bodies.size()); tag++) {
+          f[pass].push_back(L.force(tag));
+          t[pass].push_back(L.torque(tag));
+        }
+      }
+      double fscale = 0;
+      for (size_t i = 0; i < f[0].size(); i++) {
+        fscale += norm(f[0][i]);
+        for (int k = 0; k < 3; k++) {
+          EXPECT_EQ(f[0][i][k], f[1][i][k]) << "force " << i + 1 << " " << k << " mu " << c.mu
+                                            << (energy ? " energy step" : " plain step");
+          EXPECT_EQ(t[0][i][k], t[1][i][k]) << "torque " << i + 1 << " " << k << " mu " << c.mu;
+        }
+      }
+      ASSERT_GT(fscale, 100.0) << "the cluster must be in contact";
+    }
+}
+
+}    // namespace
