@@ -111,6 +111,54 @@ template <int DASHPOT, int FRICTION, int PLANAR> struct Contact {
 #define GRANCOH_PACKED 0
 #endif
 
+/* the active pairs of many rows i (structure of arrays, padded to an even count):
+   collected across rows so that every packed lane is used; rows[] marks where
+   the pairs of each atom i end, so the sums can be done row by row in list order */
+struct PairGranHookeCohesive::PairBatch {
+  static constexpr int SIZE = 256;    // pairs per batch: the arrays stay in L1
+  int cap = 0;
+  std::vector<double> store;
+  std::vector<int> istore, jstore, rowstore;
+  std::vector<const Param *> pstore;
+  double *delx, *dely, *delz, *rsq, *radi, *radj, *delta;    // inputs, and the gap
+  double *fx, *fy, *fz, *tix, *tiy, *tiz, *tjx, *tjy, *tjz;    // outputs
+  int *i, *j, *rowend;
+  const Param **p;
+  static constexpr int NARRAYS = 16;
+
+  // room for n pairs (and the spare lane); drops what the batch held
+  void reserve(int n)
+  {
+    if (n <= cap) return;
+    cap = n + (n & 1) + 16;
+    store.assign((size_t) NARRAYS * cap + 2, 0.0);
+    istore.assign(cap, 0);
+    jstore.assign(cap, 0);
+    rowstore.assign(cap, 0);
+    pstore.assign(cap, nullptr);
+    double *base = store.data();
+    if (reinterpret_cast<uintptr_t>(base) & 15) base++;    // 16-byte aligned arrays
+    double **const arrays[NARRAYS] = {&delx, &dely, &delz, &rsq, &radi, &radj, &delta, &fx,
+                                      &fy, &fz, &tix, &tiy, &tiz, &tjx, &tjy, &tjz};
+    for (int k = 0; k < NARRAYS; k++) *arrays[k] = base + (size_t) k * cap;
+    i = istore.data();
+    j = jstore.data();
+    rowend = rowstore.data();
+    p = pstore.data();
+  }
+
+  // the spare lane of an odd count repeats the last pair
+  void pad(int n)
+  {
+    if (!(n & 1)) return;
+    double *const in[] = {delx, dely, delz, rsq, radi, radj};
+    for (double *a : in) a[n] = a[n - 1];
+    i[n] = i[n - 1];
+    j[n] = j[n - 1];
+    p[n] = p[n - 1];
+  }
+};
+
 namespace {
 #if GRANCOH_PACKED
 struct P2 {
@@ -132,79 +180,56 @@ inline P2 fabs2(P2 a) { return P2(_mm_andnot_pd(_mm_set1_pd(-0.0), a.m)); }
 inline P2 min2(P2 a, P2 b) { return P2(_mm_min_pd(a.m, b.m)); }
 #endif
 
-// the active pairs of one atom i (structure of arrays, padded to an even count)
-struct PairRow {
-  int cap = 0;
-  std::vector<double> store;
-  std::vector<int> jstore;
-  std::vector<const PairGranHookeCohesive::Param *> pstore;
-  double *delx, *dely, *delz, *rsq, *radj, *delta;    // inputs, and the gap for the checks
-  double *fx, *fy, *fz, *tix, *tiy, *tiz, *tjx, *tjy, *tjz;    // outputs
-  int *j;
-  const PairGranHookeCohesive::Param **p;
-  static constexpr int NARRAYS = 15;
-
-  void reserve(int n)
-  {
-    if (n <= cap) return;
-    cap = n + (n & 1) + 16;
-    store.assign((size_t) NARRAYS * cap + 2, 0.0);
-    jstore.assign(cap, 0);
-    pstore.assign(cap, nullptr);
-    double *base = store.data();
-    if (reinterpret_cast<uintptr_t>(base) & 15) base++;    // 16-byte aligned arrays
-    double **const arrays[NARRAYS] = {&delx, &dely, &delz, &rsq, &radj, &delta, &fx, &fy,
-                                      &fz, &tix, &tiy, &tiz, &tjx, &tjy, &tjz};
-    for (int k = 0; k < NARRAYS; k++) *arrays[k] = base + (size_t) k * cap;
-    j = jstore.data();
-    p = pstore.data();
-  }
-};
-
 #if GRANCOH_PACKED
-/* contact forces of the n (even) pairs in row: radi, vi, wi (R_i w_i) belong to atom i;
-   returns true if a pair needs the coincidence or overlap check; PLANAR as in Contact */
+/* contact forces of the n (even) pairs of a batch; returns true if a pair needs the
+   coincidence or overlap check; PLANAR as in Contact */
 template <int DASHPOT, int FRICTION, int PLANAR>
-inline bool packed_contacts(PairRow &row, int n, double radi, const Vec3 &vi, const Vec3 &wi,
-                            const Vec3 *v, const Vec3 *omega, double coincident2, double warn)
+inline bool packed_contacts(PairGranHookeCohesive::PairBatch &row, int n, const Vec3 *v,
+                            const Vec3 *omega, double coincident2, double warn)
 {
   constexpr int VEL = DASHPOT || FRICTION;
   const P2 zero(_mm_setzero_pd());
-  const P2 ri = all2(radi), half = all2(0.5), one = all2(1.0), negwarn = all2(-warn),
-           cf2 = all2(coincident2);
+  const P2 half = all2(0.5), one = all2(1.0), negwarn = all2(-warn), cf2 = all2(coincident2);
   __m128d bad = _mm_setzero_pd();
+  // local copies: the compiler then knows the stores below do not change them
+  const double *_noalias const delx = row.delx, *_noalias const dely = row.dely,
+                              *_noalias const delz = row.delz;
+  double *_noalias const fx = row.fx, *_noalias const fy = row.fy, *_noalias const fz = row.fz;
+  double *_noalias const tix = row.tix, *_noalias const tiy = row.tiy, *_noalias const tiz = row.tiz;
+  double *_noalias const tjx = row.tjx, *_noalias const tjy = row.tjy, *_noalias const tjz = row.tjz;
+  double *_noalias const gap = row.delta;
   for (int k = 0; k < n; k += 2) {
-    const int j0 = row.j[k], j1 = row.j[k + 1];
+    const int i0 = row.i[k], i1 = row.i[k + 1], j0 = row.j[k], j1 = row.j[k + 1];
     const PairGranHookeCohesive::Param &p0 = *row.p[k], &p1 = *row.p[k + 1];
-    const P2 rsq = load2(row.rsq + k), radj = load2(row.radj + k);
+    const P2 rsq = load2(row.rsq + k), ri = load2(row.radi + k), radj = load2(row.radj + k);
     const P2 radsum = ri + radj;
     bad = _mm_or_pd(bad, _mm_cmple_pd(rsq.m, (cf2 * radsum * radsum).m));
     const P2 r = sqrt2(rsq);
     const P2 rinv = one / r;
-    const P2 n0 = load2(row.delx + k) * rinv, n1 = load2(row.dely + k) * rinv;
-    const P2 n2 = PLANAR ? zero : load2(row.delz + k) * rinv;
+    const P2 n0 = load2(delx + k) * rinv, n1 = load2(dely + k) * rinv;
+    const P2 n2 = PLANAR ? zero : load2(delz + k) * rinv;
     const P2 delta = r - radsum;
     bad = _mm_or_pd(bad, _mm_cmplt_pd(delta.m, (negwarn * radsum).m));
-    store2(row.delta + k, delta);
+    store2(gap + k, delta);
 
     P2 fn = -pick2(p0.kn, p1.kn) * delta;
     P2 ft0 = zero, ft1 = zero, ft2 = zero;
     if (VEL) {
-      const P2 dv0 = all2(vi.x) - pick2(v[j0].x, v[j1].x);
-      const P2 dv1 = all2(vi.y) - pick2(v[j0].y, v[j1].y);
-      const P2 dv2 = PLANAR ? zero : all2(vi.z) - pick2(v[j0].z, v[j1].z);
+      const P2 dv0 = pick2(v[i0].x, v[i1].x) - pick2(v[j0].x, v[j1].x);
+      const P2 dv1 = pick2(v[i0].y, v[i1].y) - pick2(v[j0].y, v[j1].y);
+      const P2 dv2 = PLANAR ? zero : pick2(v[i0].z, v[i1].z) - pick2(v[j0].z, v[j1].z);
       const P2 vn = PLANAR ? dv0 * n0 + dv1 * n1 : dv0 * n0 + dv1 * n1 + dv2 * n2;
       if (DASHPOT) fn = fn - pick2(p0.gamman, p1.gamman) * vn;
       if (FRICTION) {
-        const P2 w2 = all2(wi.z) + radj * pick2(omega[j0].z, omega[j1].z);
+        const P2 w2 = ri * pick2(omega[i0].z, omega[i1].z) + radj * pick2(omega[j0].z, omega[j1].z);
         P2 vt0 = zero, vt1 = zero, vt2 = zero, vtsq = zero;
         if (PLANAR) {
           vt0 = dv0 - vn * n0 + w2 * n1;
           vt1 = dv1 - vn * n1 - w2 * n0;
           vtsq = vt0 * vt0 + vt1 * vt1;
         } else {
-          const P2 w0 = all2(wi.x) + radj * pick2(omega[j0].x, omega[j1].x);
-          const P2 w1 = all2(wi.y) + radj * pick2(omega[j0].y, omega[j1].y);
+          const P2 w0 = ri * pick2(omega[i0].x, omega[i1].x) + radj * pick2(omega[j0].x, omega[j1].x);
+          const P2 w1 = ri * pick2(omega[i0].y, omega[i1].y) + radj * pick2(omega[j0].y, omega[j1].y);
           vt0 = dv0 - vn * n0 - (w1 * n2 - w2 * n1);
           vt1 = dv1 - vn * n1 - (w2 * n0 - w0 * n2);
           vt2 = dv2 - vn * n2 - (w0 * n1 - w1 * n0);
@@ -223,22 +248,22 @@ inline bool packed_contacts(PairRow &row, int n, double radi, const Vec3 &vi, co
         if (!PLANAR) ft2 = P2(_mm_and_pd(slide, (scale * vt2).m));
       }
     }
-    store2(row.fx + k, fn * n0 + ft0);
-    store2(row.fy + k, fn * n1 + ft1);
-    if (!PLANAR) store2(row.fz + k, fn * n2 + ft2);
+    store2(fx + k, fn * n0 + ft0);
+    store2(fy + k, fn * n1 + ft1);
+    if (!PLANAR) store2(fz + k, fn * n2 + ft2);
     if (FRICTION) {
       const P2 cz = n0 * ft1 - n1 * ft0;
       const P2 li = ri + half * delta;
       const P2 lj = radj + half * delta;
-      store2(row.tiz + k, li * cz);
-      store2(row.tjz + k, lj * cz);
+      store2(tiz + k, li * cz);
+      store2(tjz + k, lj * cz);
       if (!PLANAR) {
         const P2 cx = n1 * ft2 - n2 * ft1;
         const P2 cy = n2 * ft0 - n0 * ft2;
-        store2(row.tix + k, li * cx);
-        store2(row.tiy + k, li * cy);
-        store2(row.tjx + k, lj * cx);
-        store2(row.tjy + k, lj * cy);
+        store2(tix + k, li * cx);
+        store2(tiy + k, li * cy);
+        store2(tjx + k, lj * cx);
+        store2(tjy + k, lj * cy);
       }
     }
   }
@@ -271,6 +296,7 @@ PairGranHookeCohesive::PairGranHookeCohesive(LAMMPS *lmp) : Pair(lmp)
   overlap_warned = 0;
   dashpot_on = attract_on = friction_on = 0;
   for (auto &k : kernel) k = nullptr;
+  batch = new PairBatch;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -291,6 +317,7 @@ PairGranHookeCohesive::~PairGranHookeCohesive()
     memory->destroy(minmass);
   }
   memory->destroy(params);
+  delete batch;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -615,8 +642,73 @@ void PairGranHookeCohesive::eval()
 #if GRANCOH_PACKED
   // steps without energy or virial: the packed kernel; the scalar loop below does the rest
   if (!EVFLAG) {
-    PairRow row;
+    // room for a full batch plus the longest possible row: the arrays stay put during the step
+    PairBatch &b = *batch;
+    b.reserve(PairBatch::SIZE + neighbor->oneatom + 1);
+    double *_noalias const bdelx = b.delx, *_noalias const bdely = b.dely,
+                           *_noalias const bdelz = b.delz, *_noalias const brsq = b.rsq,
+                           *_noalias const bradi = b.radi, *_noalias const bradj = b.radj;
+    int *_noalias const bi = b.i, *_noalias const bj = b.j, *_noalias const browend = b.rowend;
+    const Param **_noalias const bp = b.p;
     const double coincident2 = COINCIDENT * COINCIDENT;
+    int n = 0, nrows = 0;
+
+    // forces of the pairs in the batch, two at a time, then their sums row by row, in list order
+    auto flush = [&](int npairs, int nrow) {
+      b.pad(npairs);
+      const bool check = packed_contacts<DASHPOT, FRICTION, PLANAR>(
+          b, npairs + (npairs & 1), v, omega, coincident2, warn);
+      const double *_noalias const fx = b.fx, *_noalias const fy = b.fy, *_noalias const fz = b.fz;
+      const double *_noalias const tix = b.tix, *_noalias const tiy = b.tiy,
+                                  *_noalias const tiz = b.tiz;
+      const double *_noalias const tjx = b.tjx, *_noalias const tjy = b.tjy,
+                                  *_noalias const tjz = b.tjz;
+      int k = 0;
+      for (int row = 0; row < nrow; row++) {
+        const int i = bi[k];
+        double fxi = 0.0, fyi = 0.0, fzi = 0.0, txi = 0.0, tyi = 0.0, tzi = 0.0;
+        for (; k < browend[row]; k++) {
+          const int j = bj[k];
+          if (check) {
+            const double radsum = bradi[k] + bradj[k];
+            if (brsq[k] <= coincident2 * radsum * radsum) coincident(i, j);
+            if (b.delta[k] < -warn * radsum) check_overlap(i, j, b.delta[k], radsum);
+          }
+          fxi += fx[k];
+          fyi += fy[k];
+          if (!PLANAR) fzi += fz[k];
+          const bool jown = NEWTON_PAIR || j < nlocal;
+          if (jown) {
+            f[j].x -= fx[k];
+            f[j].y -= fy[k];
+            if (!PLANAR) f[j].z -= fz[k];
+          }
+          if (FRICTION) {
+            tzi -= tiz[k];
+            if (jown) torque[j].z -= tjz[k];
+            if (!PLANAR) {
+              txi -= tix[k];
+              tyi -= tiy[k];
+              if (jown) {
+                torque[j].x -= tjx[k];
+                torque[j].y -= tjy[k];
+              }
+            }
+          }
+        }
+        f[i].x += fxi;
+        f[i].y += fyi;
+        if (!PLANAR) f[i].z += fzi;
+        if (FRICTION) {
+          if (!PLANAR) {
+            torque[i].x += txi;
+            torque[i].y += tyi;
+          }
+          torque[i].z += tzi;
+        }
+      }
+    };
+
     for (int ii = 0; ii < inum; ii++) {
       const int i = ilist[ii];
       const double xi = x[i].x, yi = x[i].y, zi = PLANAR ? 0.0 : x[i].z;
@@ -624,10 +716,9 @@ void PairGranHookeCohesive::eval()
       const Param *_noalias const prow = params + type[i] * np1;
       const int *_noalias const jlist = firstneigh[i];
       const int jnum = numneigh[i];
-      if (jnum + 1 > row.cap) row.reserve(jnum + 1);
 
-      // 1. the pairs within reach, in list order
-      int n = 0;
+      // the pairs within reach, in list order
+      const int first = n;
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
         const double delx = xi - x[j].x;
@@ -639,75 +730,24 @@ void PairGranHookeCohesive::eval()
         const Param *const p = prow + type[j];
         const double reach = ATTRACT ? radi + radj + p->range : radi + radj;
         if (rsq >= reach * reach) continue;
-        row.delx[n] = delx;
-        row.dely[n] = dely;
-        if (!PLANAR) row.delz[n] = delz;
-        row.rsq[n] = rsq;
-        row.radj[n] = radj;
-        row.j[n] = j;
-        row.p[n] = p;
+        bdelx[n] = delx;
+        bdely[n] = dely;
+        if (!PLANAR) bdelz[n] = delz;
+        brsq[n] = rsq;
+        bradi[n] = radi;
+        bradj[n] = radj;
+        bi[n] = i;
+        bj[n] = j;
+        bp[n] = p;
         n++;
       }
-      if (n == 0) continue;
-      if (n & 1) {    // the spare lane repeats the last pair
-        row.delx[n] = row.delx[n - 1];
-        row.dely[n] = row.dely[n - 1];
-        if (!PLANAR) row.delz[n] = row.delz[n - 1];
-        row.rsq[n] = row.rsq[n - 1];
-        row.radj[n] = row.radj[n - 1];
-        row.j[n] = row.j[n - 1];
-        row.p[n] = row.p[n - 1];
-      }
-
-      // 2. their forces, two at a time
-      Vec3 vi = {0.0, 0.0, 0.0}, wi = {0.0, 0.0, 0.0};
-      if (VEL) vi = v[i];
-      if (FRICTION) wi = {radi * omega[i].x, radi * omega[i].y, radi * omega[i].z};
-      const bool check = packed_contacts<DASHPOT, FRICTION, PLANAR>(
-          row, n + (n & 1), radi, vi, wi, v, omega, coincident2, warn);
-
-      // 3. the sums, in list order
-      double fxi = 0.0, fyi = 0.0, fzi = 0.0, txi = 0.0, tyi = 0.0, tzi = 0.0;
-      for (int k = 0; k < n; k++) {
-        const int j = row.j[k];
-        if (check) {
-          const double radsum = radi + row.radj[k];
-          if (row.rsq[k] <= coincident2 * radsum * radsum) coincident(i, j);
-          if (row.delta[k] < -warn * radsum) check_overlap(i, j, row.delta[k], radsum);
-        }
-        fxi += row.fx[k];
-        fyi += row.fy[k];
-        if (!PLANAR) fzi += row.fz[k];
-        const bool jown = NEWTON_PAIR || j < nlocal;
-        if (jown) {
-          f[j].x -= row.fx[k];
-          f[j].y -= row.fy[k];
-          if (!PLANAR) f[j].z -= row.fz[k];
-        }
-        if (FRICTION) {
-          tzi -= row.tiz[k];
-          if (jown) torque[j].z -= row.tjz[k];
-          if (!PLANAR) {
-            txi -= row.tix[k];
-            tyi -= row.tiy[k];
-            if (jown) {
-              torque[j].x -= row.tjx[k];
-              torque[j].y -= row.tjy[k];
-            }
-          }
-        }
-      }
-      f[i].x += fxi;
-      f[i].y += fyi;
-      if (!PLANAR) f[i].z += fzi;
-      if (FRICTION) {
-        if (!PLANAR) {
-          torque[i].x += txi;
-          torque[i].y += tyi;
-        }
-        torque[i].z += tzi;
+      if (n > first) browend[nrows++] = n;
+      if (n >= PairBatch::SIZE) {
+        flush(n, nrows);
+        n = nrows = 0;
       }
     }
+    if (n) flush(n, nrows);
     return;
   }
 #endif

@@ -35,6 +35,8 @@ class PairGranHookeCohesive : public Pair {
     double kn, gamman, range, gammas, mu;
   };
 
+  struct PairBatch;    // pairs collected for the packed kernel (defined in the .cpp)
+
   // entries of the global vector (compute pair gran/hooke/cohesive)
   enum { NPAIRS, NATTRACT, MAXOVERLAP, PDASHPOT, PFRICTION, NSTATS };
 
@@ -50,7 +52,8 @@ class PairGranHookeCohesive : public Pair {
   int dashpot_on, attract_on, friction_on;    // terms simulated in this run
 
   using Kernel = void (PairGranHookeCohesive::*)();
-  Kernel kernel[4];           // chosen at init for the active terms; index evflag*2+newton
+  Kernel kernel[4];
+  PairBatch *batch;           // reused from step to step           // chosen at init for the active terms; index evflag*2+newton
 
   void allocate();
   void mix(int, int);
