@@ -6,7 +6,8 @@
   tools/figures.py layers LAYERS.dat -o fig5.png [--t0 T --t1 T] [--every K]
         horizontal velocity of each row against time, stacked by row (figure 5)
   tools/figures.py friction TABLE.csv -o fig6.png
-        mean shear stress against pressure per v_fr, with the fit a + b p (figure 6)
+        mean shear stress against pressure per v_fr, with the fit a + b p (figure 6);
+        rows with cell_ok = 0 (the slab left the wall) are drawn grey and not fitted
   tools/figures.py snapshots A.png B.png ... -o fig2.png [--titles ...]
         snapshots side by side (figure 2)
 """
@@ -90,7 +91,12 @@ def layers(args):
 
 def friction(args):
     rows = list(csv.DictReader(open(args.table)))
+    bad = [r for r in rows if r.get("cell_ok") == "0" or r[args.y] in ("", "nan")]
+    rows = [r for r in rows if r not in bad]
     fig, ax = plt.subplots(figsize=(6.5, 5))
+    if bad:    # runs where the slab left the wall: shown, not fitted
+        ax.plot([float(r["p"]) for r in bad], [max(float(r["mean_all"]), 1.0) for r in bad], "x",
+                color="0.5", label="slab left the wall (not fitted)")
     allp = np.array([float(r["p"]) for r in rows])
     for vfr, marker in zip(sorted({r["vfr"] for r in rows}, key=float), "o*sd"):
         sel = [r for r in rows if r["vfr"] == vfr]

@@ -137,6 +137,14 @@ def run_table(folders, drop, tmin, smooth=0.1):
             row = {"run": os.path.relpath(sub, os.path.dirname(top.rstrip("/")) or ".")}
             row.update(params)
             row.update(summary(d["time"], d["shear"], drop, tmin, d.get("normal"), width))
+            # the slab is still a cell on the wall: at the end the top row is less than a
+            # diameter above its start (it hops up at slips and comes back), and over whole cycles the wall carried the load (force balance).  Both
+            # fail at v_fr = 5 with p <= 100, where the first slip throws the slab off the wall
+            ok = "ytop" not in d or d["ytop"][-1] - d["ytop"][0] < 2.0
+            if "p" in params:
+                pn = float(params["p"])
+                ok = ok and abs(row["normal_mean"] - pn) <= 0.2 * pn
+            row["cell_ok"] = int(ok)
             wallclock = open(os.path.join(sub, "done")).read().split()[0]
             row["wallclock_s"] = float(wallclock)
             rows.append(row)
