@@ -30,8 +30,8 @@ for part in $parts; do
       $sweep "$deck" "$out/sens" --var mass 10,100 --set steps 400000 --set outevery 50
       $sweep "$deck" "$out/sens" --var toprot 1 --set steps 400000 --set outevery 50
       $sweep "$deck" "$out/sens" --var vnoise 0.01 --set steps 400000 --set outevery 50 ;;
-    big) # 5041 discs, v_fr = 0.5: the first two slips, with snapshots (figure 2)
-      $sweep "$deck" "$out/big" --var NT 71 --set steps 250000 --set outevery 50 \
+    big) # 5041 discs, v_fr = 0.5: the first slips, with snapshots (figure 2)
+      $sweep "$deck" "$out/big" --var NT 71 --set steps 400000 --set outevery 50 \
         --set snapevery 25000 ;;
     *) echo "unknown part $part" >&2; exit 1 ;;
   esac

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """tools/stickslip.py on synthetic signals whose answers are known."""
+import json
 import os
 import sys
+import tempfile
 import unittest
 
 import numpy as np
@@ -87,6 +89,33 @@ class Fit(unittest.TestCase):
         res = stickslip.fit_friction([1, 2, 3, 4], [1, 3, float("nan"), 7])
         self.assertEqual(res["points"], 3)
         self.assertAlmostEqual(res["b"], 2.0, places=9)
+
+
+class SweepTable(unittest.TestCase):
+    """run_table reads tools/sweep folders and flags runs whose slab left the wall."""
+
+    def make_run(self, top, name, p, ytop_end, normal):
+        t, s = sawtooth()
+        folder = os.path.join(top, name)
+        os.makedirs(folder)
+        ytop = np.full_like(t, 46.7)
+        ytop[-1] = ytop_end
+        rows = np.column_stack([np.round(t / 1e-4), t, s, np.full_like(t, normal), 0 * t, ytop])
+        np.savetxt(os.path.join(folder, "run.wall.dat"), rows, header="fix ave/time")
+        json.dump({"p": p, "vfr": "0.5"}, open(os.path.join(folder, "params.json"), "w"))
+        open(os.path.join(folder, "done"), "w").write("12.5 s wall clock\n")
+
+    def test_flags_and_values(self):
+        with tempfile.TemporaryDirectory() as top:
+            self.make_run(top, "p1e4", "1e4", 46.7, 1e4)
+            self.make_run(top, "thrown", "10", 300.0, 10.0)     # the slab flew off
+            self.make_run(top, "unloaded", "1e3", 46.7, 50.0)   # the wall does not carry p
+            os.makedirs(os.path.join(top, "unfinished"))        # no done marker: skipped
+            rows = {r["run"].split("/")[-1]: r for r in stickslip.run_table([top], 0.3, 0.0)}
+        self.assertEqual(sorted(rows), ["p1e4", "thrown", "unloaded"])
+        self.assertEqual([rows[n]["cell_ok"] for n in ("p1e4", "thrown", "unloaded")], [1, 0, 0])
+        self.assertAlmostEqual(rows["p1e4"]["period"], 3.0, delta=0.05)
+        self.assertEqual(rows["p1e4"]["wallclock_s"], 12.5)
 
 
 if __name__ == "__main__":
