@@ -5,6 +5,10 @@ set(scene ${CMAKE_CURRENT_SOURCE_DIR}/scene)
 add_test(NAME scene_stickslip_synthetic COMMAND ${Python3_EXECUTABLE} ${scene}/test_stickslip.py -v)
 set_tests_properties(scene_stickslip_synthetic PROPERTIES LABELS scene)
 
+# tools/sweep on two tiny cells: every run once, a finished run skipped, an unfinished one rerun
+add_test(NAME scene_sweep_resume COMMAND ${Python3_EXECUTABLE} ${scene}/test_sweep.py -v)
+set_tests_properties(scene_sweep_resume PROPERTIES ENVIRONMENT "${test_env}" LABELS scene)
+
 # 240 discs (15 rows of 15 on a wall of 15) at p = 1e4, v_fr = 0.5, on 2 ranks: stick-slip
 # with the critical stress of the 729-disc cell (size independent, 1.27e5), a period of one
 # lattice spacing over v_fr (2r / v_fr = 4) and the load carried by the wall (mean normal = p)
