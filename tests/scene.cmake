@@ -19,6 +19,15 @@ add_test(NAME scene_shearcell_stickslip COMMAND ${Python3_EXECUTABLE} ${scene}/c
 set_tests_properties(scene_shearcell_stickslip PROPERTIES ENVIRONMENT "${test_env}" LABELS scene
   TIMEOUT 600)
 
+# the 3D cell (9 x 9 rows, 4 deep, 360 spheres): the same stick-slip, with the per-area critical
+# stress about the 2D per-length one over 2r (6.6e4) and one lattice hop per cycle
+add_test(NAME scene_shearcell3d_stickslip COMMAND ${Python3_EXECUTABLE} ${scene}/check_shearcell.py
+  --var dim 3 --var NT 9 --var NZ 4 --var steps 80000 --var outevery 50
+  --expect events 2 10 --expect critical 5.5e4 7.5e4 --expect period 3.8 4.2
+  --expect normal_mean 9.5e3 1.05e4)
+set_tests_properties(scene_shearcell3d_stickslip PROPERTIES ENVIRONMENT "${test_env}" LABELS scene
+  TIMEOUT 600)
+
 # the deck's other branches start and run: 3D variant, rotating top row, every term off but kn,
 # rows' velocity and snapshots
 add_deck_test(scene_shearcell3d_smoke ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell3d
