@@ -1,4 +1,4 @@
-# Cross-checks against LAMMPS's granular styles and serial against MPI (issue 4, doc/crosscheck.md)
+# Cross-checks against LAMMPS's granular styles and serial against MPI (doc/crosscheck.md)
 add_lammps_gtest(test_crosscheck)
 
 # Serial against MPI: the 2D and 3D shear cells (frozen wall, driven top, range 0.05) give the

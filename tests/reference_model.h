@@ -1,4 +1,4 @@
-// The force law of MODEL.md section 1 written out plainly, pair by pair: the reference the
+// The force law of doc/pair_gran_hooke_cohesive.rst written out plainly, pair by pair: the reference the
 // plugin's optimised kernel is checked against.
 #ifndef GRANCOH_TEST_REFERENCE_MODEL_H
 #define GRANCOH_TEST_REFERENCE_MODEL_H

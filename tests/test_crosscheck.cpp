@@ -59,7 +59,7 @@ Scene packing3d(unsigned seed, int n = 7, double gdot = 2.0)
   return s;
 }
 
-// The shear cell of MODEL.md section 2, small: rows of ncol unit discs in a triangular lattice
+// The paper's shear cell, small: rows of ncol unit discs in a triangular lattice
 // of spacing 2 (touching), jittered by +-0.004 so pairs overlap or sit in the attraction zone;
 // periodic in x; row 0 is the frozen wall (at rest), the top row moves at vfr and is pushed
 // down by fload; the others have random velocities and spins.
