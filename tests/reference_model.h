@@ -61,6 +61,27 @@ inline void set_motion(Lammps &L, int tag, const Vec &v, const Vec &w)
         " omega " + s(w[0]) + " " + s(w[1]) + " " + s(w[2]));
 }
 
+// compute pair/local with the given keywords after `run 0`: each row with the ids of its pair
+struct LocalPair {
+  int ti, tj;
+  const double *q;
+};
+inline std::vector<LocalPair> pair_local(Lammps &L, const std::string &keywords)
+{
+  L.cmds({"compute pl all pair/local " + keywords, "compute ids all property/local patom1 patom2",
+          "run 0 post no"});
+  auto *pl = L.lmp->modify->get_compute_by_id("pl");
+  auto *ids = L.lmp->modify->get_compute_by_id("ids");
+  pl->compute_local();
+  ids->compute_local();
+  EXPECT_EQ(pl->size_local_rows, ids->size_local_rows);
+  std::vector<LocalPair> rows;
+  for (int row = 0; row < pl->size_local_rows; row++)
+    rows.push_back({static_cast<int>(ids->array_local[row][0]),
+                    static_cast<int>(ids->array_local[row][1]), pl->array_local[row]});
+  return rows;
+}
+
 // A jittered, polydisperse, overlapping cluster of n^dim particles with random velocities and
 // spins (mass 1, radius 0.85 to 1.15, spacing 1.9). Returns the bodies as created.
 inline std::vector<Body> random_cluster(Lammps &L, int dim, int n, unsigned seed, bool periodic,

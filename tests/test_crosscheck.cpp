@@ -377,17 +377,7 @@ TEST_P(Crosscheck, GranHookeEqualMassesTorqueDiffersByTheLever)
   const Coeffs c = MODEL_COEFFS;
   std::vector<Vec> lever(s.natoms(), Vec{0, 0, 0});
   const Snap a = run_scene(s, Masses::Equal, cohesive(c), 0, [&](Lammps &L) {
-    L.cmds({"compute pl all pair/local p2 p3 p4 p5",
-            "compute ids all property/local patom1 patom2", "run 0 post no"});
-    auto *pl = L.lmp->modify->get_compute_by_id("pl");
-    auto *ids = L.lmp->modify->get_compute_by_id("ids");
-    pl->compute_local();
-    ids->compute_local();
-    ASSERT_EQ(pl->size_local_rows, ids->size_local_rows);
-    for (int row = 0; row < pl->size_local_rows; row++) {
-      const double *q = pl->array_local[row];
-      const int ti = static_cast<int>(ids->array_local[row][0]);
-      const int tj = static_cast<int>(ids->array_local[row][1]);
+    for (const auto &[ti, tj, q] : pair_local(L, "p2 p3 p4 p5")) {
       // n from i to j's image; pair/local's dx would point from the lower to the higher id
       Vec del = L.position(ti) - L.position(tj);
       L.lmp->domain->minimum_image(del[0], del[1], del[2]);

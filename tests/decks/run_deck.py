@@ -35,8 +35,8 @@ def run(deck, np, variables, workdir):
     return proc.returncode, proc.stdout
 
 
-def thermo(text):
-    """All thermo rows of all runs, as lists of floats."""
+def thermo_rows(text):
+    """Every thermo row of every run, as (header, values)."""
     rows, header = [], None
     for line in text.splitlines():
         words = line.split()
@@ -48,10 +48,15 @@ def thermo(text):
             continue
         if header and len(words) == len(header):
             try:
-                rows.append([float(w) for w in words])
+                rows.append((header, [float(w) for w in words]))
             except ValueError:
                 pass
     return rows
+
+
+def thermo(text):
+    """All thermo rows of all runs, as lists of floats."""
+    return [values for _, values in thermo_rows(text)]
 
 
 def compare(a, b, rtol, what, atol=0.0):

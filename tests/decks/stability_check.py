@@ -27,7 +27,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from run_deck import run    # noqa: E402
+from run_deck import run, thermo_rows    # noqa: E402
 
 TROUBLE = re.compile(r"^ERROR.*$|Lost atoms", re.MULTILINE)
 
@@ -49,25 +49,6 @@ def trouble(text):
                 pass
         pos += len(line)
     return sorted(found)
-
-
-def thermo_rows(text):
-    """Every thermo row as (header, values)."""
-    rows, header = [], None
-    for line in text.splitlines():
-        words = line.split()
-        if words[:1] == ["Step"]:
-            header = words
-            continue
-        if header and line.startswith("Loop time"):
-            header = None
-            continue
-        if header and len(words) == len(header):
-            try:
-                rows.append((header, [float(w) for w in words]))
-            except ValueError:
-                pass
-    return rows
 
 
 def by_step(rows):
