@@ -235,12 +235,13 @@ GRANCOH_AVX inline P4 select(P4 mask, P4 a, P4 b) { return P4(_mm256_blendv_pd(b
 GRANCOH_AVX inline bool any(P4 mask) { return _mm256_movemask_pd(mask.m) != 0; }
 
 /* contact forces of the n pairs of a batch (n a multiple of the lanes of V); returns true if
-   a pair needs the coincidence or overlap check; PLANAR as in Contact.  Always inlined, so
-   that it takes the instruction set of the function that calls it */
-template <class V, int DASHPOT, int FRICTION, int PLANAR>
+   a pair needs the coincidence or overlap check; PLANAR as in Contact; UNIFORM: every pair has
+   the coefficients *uni (row.p is not read).  Always inlined, so that it takes the instruction
+   set of the function that calls it */
+template <class V, int DASHPOT, int FRICTION, int PLANAR, int UNIFORM>
 __attribute__((always_inline)) inline bool
-packed_lanes(PairGranHookeCohesive::PairBatch &row, int n, const Vec3 *v, const Vec3 *omega,
-             double coincident2, double warn)
+packed_lanes(PairGranHookeCohesive::PairBatch &row, int n, const Param *uni, const Vec3 *v,
+             const Vec3 *omega, double coincident2, double warn)
 {
   constexpr int VEL = DASHPOT || FRICTION;
   const V zero = V::zero(), half = V::all(0.5), one = V::all(1.0), negwarn = V::all(-warn),
@@ -271,14 +272,14 @@ packed_lanes(PairGranHookeCohesive::PairBatch &row, int n, const Vec3 *v, const 
     bad = bad | less(delta, negwarn * radsum);
     store(gap + k, delta);
 
-    V fn = -V::gather(pk, &Param::kn) * delta;
+    V fn = -(UNIFORM ? V::all(uni->kn) : V::gather(pk, &Param::kn)) * delta;
     V ft0 = zero, ft1 = zero, ft2 = zero;
     if (VEL) {
       const V dv0 = V::gather(v, ik, &Vec3::x) - V::gather(v, jk, &Vec3::x);
       const V dv1 = V::gather(v, ik, &Vec3::y) - V::gather(v, jk, &Vec3::y);
       const V dv2 = PLANAR ? zero : V::gather(v, ik, &Vec3::z) - V::gather(v, jk, &Vec3::z);
       const V vn = PLANAR ? dv0 * n0 + dv1 * n1 : dv0 * n0 + dv1 * n1 + dv2 * n2;
-      if (DASHPOT) fn = fn - V::gather(pk, &Param::gamman) * vn;
+      if (DASHPOT) fn = fn - (UNIFORM ? V::all(uni->gamman) : V::gather(pk, &Param::gamman)) * vn;
       if (FRICTION) {
         const V w2 = ri * V::gather(omega, ik, &Vec3::z) + radj * V::gather(omega, jk, &Vec3::z);
         V vt0 = zero, vt1 = zero, vt2 = zero, vtsq = zero;
@@ -296,8 +297,8 @@ packed_lanes(PairGranHookeCohesive::PairBatch &row, int n, const Vec3 *v, const 
         }
         const V slide = less(zero, vtsq);
         const V vt = sqrt(vtsq);
-        const V fvisc = V::gather(pk, &Param::gammas) * vt;
-        const V fcoul = V::gather(pk, &Param::mu) * fabs(fn);
+        const V fvisc = (UNIFORM ? V::all(uni->gammas) : V::gather(pk, &Param::gammas)) * vt;
+        const V fcoul = (UNIFORM ? V::all(uni->mu) : V::gather(pk, &Param::mu)) * fabs(fn);
         const V fmag = min(fcoul, fvisc);
         // lanes that do not slide divide by 1 and are then zeroed, as Contact leaves them
         const V scale = -fmag / select(slide, vt, one);
@@ -328,18 +329,20 @@ packed_lanes(PairGranHookeCohesive::PairBatch &row, int n, const Vec3 *v, const 
   return any(bad);
 }
 
-template <int DASHPOT, int FRICTION, int PLANAR>
-bool packed_sse2(PairGranHookeCohesive::PairBatch &row, int n, const Vec3 *v, const Vec3 *omega,
-                 double coincident2, double warn)
+template <int DASHPOT, int FRICTION, int PLANAR, int UNIFORM>
+bool packed_sse2(PairGranHookeCohesive::PairBatch &row, int n, const Param *uni, const Vec3 *v,
+                 const Vec3 *omega, double coincident2, double warn)
 {
-  return packed_lanes<P2, DASHPOT, FRICTION, PLANAR>(row, n, v, omega, coincident2, warn);
+  return packed_lanes<P2, DASHPOT, FRICTION, PLANAR, UNIFORM>(row, n, uni, v, omega, coincident2,
+                                                              warn);
 }
 
-template <int DASHPOT, int FRICTION, int PLANAR>
-GRANCOH_AVX bool packed_avx(PairGranHookeCohesive::PairBatch &row, int n, const Vec3 *v,
-                            const Vec3 *omega, double coincident2, double warn)
+template <int DASHPOT, int FRICTION, int PLANAR, int UNIFORM>
+GRANCOH_AVX bool packed_avx(PairGranHookeCohesive::PairBatch &row, int n, const Param *uni,
+                            const Vec3 *v, const Vec3 *omega, double coincident2, double warn)
 {
-  return packed_lanes<P4, DASHPOT, FRICTION, PLANAR>(row, n, v, omega, coincident2, warn);
+  return packed_lanes<P4, DASHPOT, FRICTION, PLANAR, UNIFORM>(row, n, uni, v, omega, coincident2,
+                                                              warn);
 }
 
 // the CPU runs AVX instructions; GRANCOH_NO_AVX=1 in the environment keeps SSE2 (to test it)
@@ -376,6 +379,7 @@ PairGranHookeCohesive::PairGranHookeCohesive(LAMMPS *lmp) : Pair(lmp)
   dashpot_on = attract_on = friction_on = 0;
   for (auto &k : kernel) k = nullptr;
   batch = new PairBatch;
+  uniform = -1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -658,6 +662,21 @@ void PairGranHookeCohesive::set_kernels()
 // the kernel for the terms in use and the dimension (2D: the planar kernel)
 void PairGranHookeCohesive::pick_kernels()
 {
+  // one set of coefficients for every type pair this style handles (kn > 0): the packed
+  // kernel then broadcasts it instead of looking it up per pair
+  const int np1 = atom->ntypes + 1;
+  uniform = -1;
+  for (int k = np1 + 1; k < np1 * np1 && uniform != -2; k++) {
+    const Param &p = params[k], &q = params[uniform < 0 ? k : uniform];
+    if (k % np1 == 0 || p.kn == 0.0) continue;
+    if (uniform == -1)
+      uniform = k;
+    else if (p.kn != q.kn || p.gamman != q.gamman || p.range != q.range || p.gammas != q.gammas ||
+             p.mu != q.mu)
+      uniform = -2;
+  }
+  if (uniform < 0) uniform = -1;
+
   if (domain->dimension == 2)
     pick_terms<1>();
   else
@@ -731,13 +750,18 @@ void PairGranHookeCohesive::eval()
     const Param **_noalias const bp = b.p;
     const double coincident2 = COINCIDENT * COINCIDENT;
     const bool avx = have_avx();
+    const Param *const uni = uniform >= 0 ? params + uniform : nullptr;    // see pick_kernels()
     int n = 0, nrows = 0;
 
     // forces of the pairs in the batch, two at a time, then their sums row by row, in list order
     auto flush = [&](int npairs, int nrow) {
-      const bool check =
-          avx ? packed_avx<DASHPOT, FRICTION, PLANAR>(b, b.pad(npairs, 4), v, omega, coincident2, warn)
-              : packed_sse2<DASHPOT, FRICTION, PLANAR>(b, b.pad(npairs, 2), v, omega, coincident2, warn);
+      bool check;
+      if (avx)
+        check = uni ? packed_avx<DASHPOT, FRICTION, PLANAR, 1>(b, b.pad(npairs, 4), uni, v, omega, coincident2, warn)
+                    : packed_avx<DASHPOT, FRICTION, PLANAR, 0>(b, b.pad(npairs, 4), uni, v, omega, coincident2, warn);
+      else
+        check = uni ? packed_sse2<DASHPOT, FRICTION, PLANAR, 1>(b, b.pad(npairs, 2), uni, v, omega, coincident2, warn)
+                    : packed_sse2<DASHPOT, FRICTION, PLANAR, 0>(b, b.pad(npairs, 2), uni, v, omega, coincident2, warn);
       const double *_noalias const fx = b.fx, *_noalias const fy = b.fy, *_noalias const fz = b.fz;
       const double *_noalias const tix = b.tix, *_noalias const tiy = b.tiy,
                                   *_noalias const tiz = b.tiz;
@@ -807,9 +831,10 @@ void PairGranHookeCohesive::eval()
         double rsq = delx * delx + dely * dely;
         if (!PLANAR) rsq += delz * delz;
         const double radj = radius[j];
-        const Param *const p = prow + type[j];
-        const double reach = ATTRACT ? radi + radj + p->range : radi + radj;
+        double reach = radi + radj;
+        if (ATTRACT) reach += uni ? uni->range : prow[type[j]].range;
         if (rsq >= reach * reach) continue;
+        if (!uni) bp[n] = prow + type[j];
         bdelx[n] = delx;
         bdely[n] = dely;
         if (!PLANAR) bdelz[n] = delz;
@@ -818,7 +843,6 @@ void PairGranHookeCohesive::eval()
         bradj[n] = radj;
         bi[n] = i;
         bj[n] = j;
-        bp[n] = p;
         n++;
       }
       if (n > first) browend[nrows++] = n;

@@ -53,7 +53,8 @@ class PairGranHookeCohesive : public Pair {
 
   using Kernel = void (PairGranHookeCohesive::*)();
   Kernel kernel[4];
-  PairBatch *batch;           // reused from step to step           // chosen at init for the active terms; index evflag*2+newton
+  PairBatch *batch;           // reused from step to step
+  int uniform;                // index in params of the coefficients of every type pair, or -1           // chosen at init for the active terms; index evflag*2+newton
 
   void allocate();
   void mix(int, int);

@@ -113,20 +113,11 @@ TEST_P(Cluster, SingleMatchesTheKernel)
   const auto bodies = random_cluster(L, dim, 4, 5, false);
   L.cmds({"pair_style gran/hooke/cohesive", ALL_TERMS.pair_coeff()});
   thermo_pe(L);
-  L.cmds({"compute pl all pair/local eng fx fy fz p1 p2 p3 p4 p5",
-          "compute ids all property/local patom1 patom2", "run 0 post no"});
-  auto *pl = L.lmp->modify->get_compute_by_id("pl");
-  auto *ids = L.lmp->modify->get_compute_by_id("ids");
-  pl->compute_local();
-  ids->compute_local();
-  ASSERT_EQ(pl->size_local_rows, ids->size_local_rows);
-  ASSERT_GT(pl->size_local_rows, 5);
+  const auto rows = pair_local(L, "eng fx fy fz p1 p2 p3 p4 p5");
+  ASSERT_GT(rows.size(), 5u);
   std::vector<Vec> f(bodies.size() + 1, Vec{0, 0, 0});
   double eng = 0;
-  for (int row = 0; row < pl->size_local_rows; row++) {
-    const double *q = pl->array_local[row];
-    const int ti = static_cast<int>(ids->array_local[row][0]);
-    const int tj = static_cast<int>(ids->array_local[row][1]);
+  for (const auto &[ti, tj, q] : rows) {
     const Vec fnormal{q[1], q[2], q[3]};
     const Vec n = (1.0 / norm(L.position(ti) - L.position(tj))) * (L.position(ti) - L.position(tj));
     // fx fy fz is the normal force p1 n; p2..p4 the shear force
@@ -210,7 +201,8 @@ INSTANTIATE_TEST_SUITE_P(Dim, Cluster, ::testing::Values(2, 3),
 namespace {
 
 // The 2D (planar) kernel leaves out z, v_z, w_x, w_y: on a planar configuration it must give the
-// forces and torques of the 3D kernel bit for bit, on energy steps (scalar loop) and plain steps.
+// forces and torques of the 3D kernel bit for bit, on energy steps (scalar loop) and plain steps
+// (packed).  Step 1 without an integrator: the setup step (step 0) always tallies energy.
 TEST(Planar, TwoDimensionalKernelMatchesTheThreeDimensionalOne)
 {
   for (const Coeffs &c : {ALL_TERMS, Coeffs{5e3, 0, 0, 0, 0}, Coeffs{5e3, 20.0, 0, 30.0, 0.5}})
@@ -236,7 +228,7 @@ TEST(Planar, TwoDimensionalKernelMatchesTheThreeDimensionalOne)
         }
         L.cmds({"pair_style gran/hooke/cohesive", c.pair_coeff(), "compute pe all pe",
                 energy ? "thermo_style custom step c_pe" : "thermo_style custom step",
-                "run 0 post no"});
+                "run 1 post no"});    // no integrator: step 1 has the same configuration
         for (int tag = 1; tag <= static_cast<int>(bodies.size()); tag++) {
           f[pass].push_back(L.force(tag));
           t[pass].push_back(L.torque(tag));
@@ -253,6 +245,61 @@ TEST(Planar, TwoDimensionalKernelMatchesTheThreeDimensionalOne)
       }
       ASSERT_GT(fscale, 100.0) << "the cluster must be in contact";
     }
+}
+
+}    // namespace
+
+namespace {
+
+// Two types with different coefficients (the packed kernel looks them up per pair, instead of
+// broadcasting one set): plain steps (packed) give the forces of energy steps (scalar) bit for bit.
+TEST(MixedTypes, PackedAndScalarKernelsAgree)
+{
+  for (const int dim : {2, 3}) {
+    std::vector<Vec> f[2], t[2];
+    size_t natoms = 0;
+    for (int pass = 0; pass < 2; pass++) {
+      std::vector<Body> bodies;
+      {
+        Lammps scratch;    // only for the positions and motions
+        bodies = random_cluster(scratch, dim, dim == 2 ? 6 : 4, 41, false);
+      }
+      natoms = bodies.size();
+      Lammps L;
+      const double len = (dim == 2 ? 6 : 4) * 1.9;
+      L.cmds({"units lj", "atom_style sphere", "atom_modify map array", "dimension " + std::to_string(dim),
+              dim == 2 ? "boundary f f p" : "boundary f f f", "newton on", "comm_modify vel yes",
+              "region box block 0 " + num(len) + " 0 " + num(len) + " " +
+                  (dim == 2 ? std::string("-0.5 0.5") : "0 " + num(len)),
+              "create_box 2 box"});
+      for (size_t k = 0; k < bodies.size(); k++) {
+        const Body &b = bodies[k];
+        const int tag = static_cast<int>(k + 1);
+        L.cmd("create_atoms " + std::to_string(1 + k % 2) + " single " + num(b.x[0]) + " " +
+              num(b.x[1]) + " " + num(b.x[2]) + " units box");
+        L.cmd("set atom " + std::to_string(tag) + " diameter " + num(2 * b.radius));
+        set_motion(L, tag, b.v, b.w);
+      }
+      L.cmds({"set atom * mass 1.0", "pair_style gran/hooke/cohesive",
+              "pair_coeff 1 1 kn 5e3 gamman 20 range 0.05 gammas 30 mu 0.5",
+              "pair_coeff 2 2 kn 8e3 gamman 5 range 0.02 gammas 10 mu 0.3", "compute pe all pe",
+              pass == 0 ? "thermo_style custom step" : "thermo_style custom step c_pe",
+              "run 1 post no"});    // step 1 (the setup step always tallies energy)
+      for (int tag = 1; tag <= static_cast<int>(natoms); tag++) {
+        f[pass].push_back(L.force(tag));
+        t[pass].push_back(L.torque(tag));
+      }
+    }
+    double fscale = 0;
+    for (size_t i = 0; i < natoms; i++) {
+      fscale += norm(f[0][i]);
+      for (int k = 0; k < 3; k++) {
+        EXPECT_EQ(f[0][i][k], f[1][i][k]) << dim << "d force " << i + 1 << " " << k;
+        EXPECT_EQ(t[0][i][k], t[1][i][k]) << dim << "d torque " << i + 1 << " " << k;
+      }
+    }
+    ASSERT_GT(fscale, 100.0) << "the cluster must be in contact";
+  }
 }
 
 }    // namespace
