@@ -738,8 +738,10 @@ void PairGranHookeCohesive::eval()
   double tally[NSTATS] = {0.0, 0.0, 0.0, 0.0, 0.0};
 
 #if GRANCOH_PACKED
-  // steps without energy or virial: the packed kernel; the scalar loop below does the rest
-  if (!EVFLAG) {
+  // steps without energy or virial, with friction: the packed kernel; the scalar loop below
+  // does the rest.  Without friction (one sqrt and one division per pair) collecting the pairs
+  // costs more than the lanes save: 10 % more instructions in 2D and 3D, no faster in time
+  if (!EVFLAG && FRICTION) {
     // room for a full batch plus the longest possible row: the arrays stay put during the step
     PairBatch &b = *batch;
     b.reserve(PairBatch::SIZE + neighbor->oneatom + 1);
