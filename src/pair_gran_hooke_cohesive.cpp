@@ -115,10 +115,10 @@ template <int DASHPOT, int FRICTION, int PLANAR> struct Contact {
 #endif
 
 /* the active pairs of many rows i (structure of arrays, padded to a multiple of the lanes):
-   collected across rows so that every packed lane is used; rows[] marks where
+   collected across rows so that every packed lane is used; rowend[] marks where
    the pairs of each atom i end, so the sums can be done row by row in list order */
 struct PairGranHookeCohesive::PairBatch {
-  static constexpr int SIZE = 256;    // pairs per batch: the arrays stay in L1
+  static constexpr int SIZE = 256;    // pairs per batch: its arrays about fill L1
   int cap = 0;
   std::vector<double> store;
   std::vector<int> istore, jstore, rowstore;
@@ -236,11 +236,11 @@ GRANCOH_AVX inline bool any(P4 mask) { return _mm256_movemask_pd(mask.m) != 0; }
 
 /* contact forces of the n pairs of a batch (n a multiple of the lanes of V); returns true if
    a pair needs the coincidence or overlap check; PLANAR as in Contact; UNIFORM: every pair has
-   the coefficients *uni (row.p is not read).  Always inlined, so that it takes the instruction
+   the coefficients *uni (b.p is not read).  Always inlined, so that it takes the instruction
    set of the function that calls it */
 template <class V, int DASHPOT, int FRICTION, int PLANAR, int UNIFORM>
 __attribute__((always_inline)) inline bool
-packed_lanes(PairGranHookeCohesive::PairBatch &row, int n, const Param *uni, const Vec3 *v,
+packed_lanes(PairGranHookeCohesive::PairBatch &b, int n, const Param *uni, const Vec3 *v,
              const Vec3 *omega, double coincident2, double warn)
 {
   constexpr int VEL = DASHPOT || FRICTION;
@@ -248,15 +248,15 @@ packed_lanes(PairGranHookeCohesive::PairBatch &row, int n, const Param *uni, con
           cf2 = V::all(coincident2);
   V bad = zero;
   // local copies: the compiler then knows the stores below do not change them
-  const double *_noalias const delx = row.delx, *_noalias const dely = row.dely,
-                              *_noalias const delz = row.delz, *_noalias const rsqs = row.rsq,
-                              *_noalias const radis = row.radi, *_noalias const radjs = row.radj;
-  const int *_noalias const is = row.i, *_noalias const js = row.j;
-  const Param *const *_noalias const ps = row.p;
-  double *_noalias const fx = row.fx, *_noalias const fy = row.fy, *_noalias const fz = row.fz;
-  double *_noalias const tix = row.tix, *_noalias const tiy = row.tiy, *_noalias const tiz = row.tiz;
-  double *_noalias const tjx = row.tjx, *_noalias const tjy = row.tjy, *_noalias const tjz = row.tjz;
-  double *_noalias const gap = row.delta;
+  const double *_noalias const delx = b.delx, *_noalias const dely = b.dely,
+                              *_noalias const delz = b.delz, *_noalias const rsqs = b.rsq,
+                              *_noalias const radis = b.radi, *_noalias const radjs = b.radj;
+  const int *_noalias const is = b.i, *_noalias const js = b.j;
+  const Param *const *_noalias const ps = b.p;
+  double *_noalias const fx = b.fx, *_noalias const fy = b.fy, *_noalias const fz = b.fz;
+  double *_noalias const tix = b.tix, *_noalias const tiy = b.tiy, *_noalias const tiz = b.tiz;
+  double *_noalias const tjx = b.tjx, *_noalias const tjy = b.tjy, *_noalias const tjz = b.tjz;
+  double *_noalias const gap = b.delta;
   for (int k = 0; k < n; k += V::LANES) {
     const int *const ik = is + k, *const jk = js + k;
     const Param *const *const pk = ps + k;
@@ -330,18 +330,18 @@ packed_lanes(PairGranHookeCohesive::PairBatch &row, int n, const Param *uni, con
 }
 
 template <int DASHPOT, int FRICTION, int PLANAR, int UNIFORM>
-bool packed_sse2(PairGranHookeCohesive::PairBatch &row, int n, const Param *uni, const Vec3 *v,
+bool packed_sse2(PairGranHookeCohesive::PairBatch &b, int n, const Param *uni, const Vec3 *v,
                  const Vec3 *omega, double coincident2, double warn)
 {
-  return packed_lanes<P2, DASHPOT, FRICTION, PLANAR, UNIFORM>(row, n, uni, v, omega, coincident2,
+  return packed_lanes<P2, DASHPOT, FRICTION, PLANAR, UNIFORM>(b, n, uni, v, omega, coincident2,
                                                               warn);
 }
 
 template <int DASHPOT, int FRICTION, int PLANAR, int UNIFORM>
-GRANCOH_AVX bool packed_avx(PairGranHookeCohesive::PairBatch &row, int n, const Param *uni,
+GRANCOH_AVX bool packed_avx(PairGranHookeCohesive::PairBatch &b, int n, const Param *uni,
                             const Vec3 *v, const Vec3 *omega, double coincident2, double warn)
 {
-  return packed_lanes<P4, DASHPOT, FRICTION, PLANAR, UNIFORM>(row, n, uni, v, omega, coincident2,
+  return packed_lanes<P4, DASHPOT, FRICTION, PLANAR, UNIFORM>(b, n, uni, v, omega, coincident2,
                                                               warn);
 }
 
@@ -665,17 +665,18 @@ void PairGranHookeCohesive::pick_kernels()
   // one set of coefficients for every type pair this style handles (kn > 0): the packed
   // kernel then broadcasts it instead of looking it up per pair
   const int np1 = atom->ntypes + 1;
+  bool same = true;
   uniform = -1;
-  for (int k = np1 + 1; k < np1 * np1 && uniform != -2; k++) {
-    const Param &p = params[k], &q = params[uniform < 0 ? k : uniform];
-    if (k % np1 == 0 || p.kn == 0.0) continue;
-    if (uniform == -1)
-      uniform = k;
-    else if (p.kn != q.kn || p.gamman != q.gamman || p.range != q.range || p.gammas != q.gammas ||
-             p.mu != q.mu)
-      uniform = -2;
-  }
-  if (uniform < 0) uniform = -1;
+  for (int i = 1; i < np1; i++)
+    for (int j = 1; j < np1; j++) {
+      const Param &p = params[i * np1 + j];
+      if (p.kn == 0.0) continue;    // a pair of another sub-style under pair_style hybrid
+      if (uniform < 0) uniform = i * np1 + j;
+      const Param &q = params[uniform];
+      same = same && p.kn == q.kn && p.gamman == q.gamman && p.range == q.range &&
+          p.gammas == q.gammas && p.mu == q.mu;
+    }
+  if (!same) uniform = -1;
 
   if (domain->dimension == 2)
     pick_terms<1>();
@@ -755,7 +756,7 @@ void PairGranHookeCohesive::eval()
     const Param *const uni = uniform >= 0 ? params + uniform : nullptr;    // see pick_kernels()
     int n = 0, nrows = 0;
 
-    // forces of the pairs in the batch, two at a time, then their sums row by row, in list order
+    // forces of the pairs in the batch, a lane each, then their sums row by row, in list order
     auto flush = [&](int npairs, int nrow) {
       bool check;
       if (avx)
