@@ -100,6 +100,23 @@ template <int DASHPOT, int FRICTION, int PLANAR> struct Contact {
     }
   }
 };
+
+// adds what the pairs of atom i's row summed up to atom i (in 2D no z force, no x, y torque)
+template <int FRICTION, int PLANAR>
+inline void add_row_sums(Vec3 &f, Vec3 *torque, double fx, double fy, double fz, double tx,
+                         double ty, double tz)
+{
+  f.x += fx;
+  f.y += fy;
+  if (!PLANAR) f.z += fz;
+  if (FRICTION) {
+    if (!PLANAR) {
+      torque->x += tx;
+      torque->y += ty;
+    }
+    torque->z += tz;
+  }
+}
 }    // namespace
 
 
@@ -552,16 +569,7 @@ void PairGranHookeCohesive::eval()
             }
           }
         }
-        f[i].x += fxi;
-        f[i].y += fyi;
-        if (!PLANAR) f[i].z += fzi;
-        if (FRICTION) {
-          if (!PLANAR) {
-            torque[i].x += txi;
-            torque[i].y += tyi;
-          }
-          torque[i].z += tzi;
-        }
+        add_row_sums<FRICTION, PLANAR>(f[i], torque ? &torque[i] : nullptr, fxi, fyi, fzi, txi, tyi, tzi);
       }
     };
 
@@ -698,16 +706,7 @@ void PairGranHookeCohesive::eval()
       }
     }
 
-    f[i].x += fxi;
-    f[i].y += fyi;
-    if (!PLANAR) f[i].z += fzi;
-    if (FRICTION) {
-      if (!PLANAR) {
-        torque[i].x += txi;
-        torque[i].y += tyi;
-      }
-      torque[i].z += tzi;
-    }
+    add_row_sums<FRICTION, PLANAR>(f[i], torque ? &torque[i] : nullptr, fxi, fyi, fzi, txi, tyi, tzi);
   }
 
   if (stats) {
