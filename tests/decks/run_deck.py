@@ -87,6 +87,14 @@ def grid_vars(grid):
     return [["px", parts[0]], ["py", parts[1]], ["pz", parts[2]]]
 
 
+def finish(failures):
+    """Print the verdict; the exit code for CTest."""
+    for f in failures:
+        print("FAIL:", f)
+    print("FAILED" if failures else "PASSED")
+    return 1 if failures else 0
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("deck")
@@ -144,10 +152,7 @@ def main():
                               args.atol)
                 if msg:
                     failures.append(msg)
-    for f in failures:
-        print("FAIL:", f)
-    print("FAILED" if failures else "PASSED")
-    return 1 if failures else 0
+    return finish(failures)
 
 
 if __name__ == "__main__":

@@ -27,7 +27,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from run_deck import run, thermo_rows    # noqa: E402
+from run_deck import finish, run, thermo_rows    # noqa: E402
 
 TROUBLE = re.compile(r"^ERROR.*$|Lost atoms", re.MULTILINE)
 
@@ -156,10 +156,7 @@ def main():
             if args.min_diff is not None and worst < args.min_diff:
                 failures.append(f"largest difference {worst:.3e} below {args.min_diff:g}: "
                                 "the comparison measures nothing")
-    for f in failures:
-        print("FAIL:", f)
-    print("FAILED" if failures else "PASSED")
-    return 1 if failures else 0
+    return finish(failures)
 
 
 if __name__ == "__main__":
