@@ -119,7 +119,6 @@ inline void add_row_sums(Vec3 &f, Vec3 *torque, double fx, double fy, double fz,
 }
 }    // namespace
 
-
 /* ---------------------------------------------------------------------- */
 
 PairGranHookeCohesive::PairGranHookeCohesive(LAMMPS *lmp) : Pair(lmp)
