@@ -56,3 +56,11 @@ add_deck_test(deck_warns_deep_overlap ${decks}/two_discs.in --var dist 0.9
   --expect "WARNING: Pair gran/hooke/cohesive: overlap 1.1 of atoms 1 and 2 exceeds overlap/warn 0.25")
 add_deck_test(deck_paper_settings_are_quiet ${decks}/two_discs.in
   --expect "^Loop time" --expect "(?s)^((?!WARNING: Pair gran).)*$")
+
+# the packed kernel's SSE2 lanes: on a CPU with AVX only GRANCOH_NO_AVX=1 reaches them
+foreach(prog test_balance test_crosscheck)
+  if(TARGET ${prog})
+    add_test(NAME ${prog}_sse2 COMMAND ${prog})
+    set_tests_properties(${prog}_sse2 PROPERTIES ENVIRONMENT "${test_env};GRANCOH_NO_AVX=1" LABELS unit)
+  endif()
+endforeach()
