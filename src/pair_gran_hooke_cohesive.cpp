@@ -38,7 +38,7 @@ using GranCohesive::Vec3;
 namespace {
 // the five pair_coeff keywords, in the order restart files and data files store them
 const char *const KEYWORDS[] = {"kn", "gamman", "range", "gammas", "mu"};
-constexpr int NKEYS = 5;
+constexpr int NKEYS = PairGranHookeCohesive::NKEYS;
 
 constexpr double BIG = 1.0e300;
 
@@ -136,7 +136,7 @@ PairGranHookeCohesive::PairGranHookeCohesive(LAMMPS *lmp) : Pair(lmp)
   single_extra = 5;
   svector = new double[single_extra];
 
-  kn = gamman = range = gammas = mu = nullptr;
+  for (auto &c : coeffs) c = nullptr;
   maxrad = minmass = nullptr;
   params = nullptr;
   overlap_warn = 0.25;
@@ -156,11 +156,7 @@ PairGranHookeCohesive::~PairGranHookeCohesive()
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
-    memory->destroy(kn);
-    memory->destroy(gamman);
-    memory->destroy(range);
-    memory->destroy(gammas);
-    memory->destroy(mu);
+    for (auto &c : coeffs) memory->destroy(c);
     memory->destroy(maxrad);
     memory->destroy(minmass);
   }
@@ -176,11 +172,8 @@ void PairGranHookeCohesive::allocate()
   const int np1 = atom->ntypes + 1;
   memory->create(setflag, np1, np1, "pair:setflag");
   memory->create(cutsq, np1, np1, "pair:cutsq");
-  memory->create(kn, np1, np1, "pair:kn");
-  memory->create(gamman, np1, np1, "pair:gamman");
-  memory->create(range, np1, np1, "pair:range");
-  memory->create(gammas, np1, np1, "pair:gammas");
-  memory->create(mu, np1, np1, "pair:mu");
+  for (int k = 0; k < NKEYS; k++)
+    memory->create(coeffs[k], np1, np1, fmt::format("pair:{}", KEYWORDS[k]).c_str());
   memory->create(maxrad, np1, "pair:maxrad");
   memory->create(minmass, np1, "pair:minmass");
   for (int i = 0; i < np1; i++) {
@@ -188,7 +181,7 @@ void PairGranHookeCohesive::allocate()
     minmass[i] = BIG;
     for (int j = 0; j < np1; j++) {
       setflag[i][j] = 0;
-      kn[i][j] = gamman[i][j] = range[i][j] = gammas[i][j] = mu[i][j] = 0.0;
+      for (auto &c : coeffs) c[i][j] = 0.0;
     }
   }
 }
@@ -247,25 +240,22 @@ void PairGranHookeCohesive::coeff(int narg, char **arg)
     if (!utils::is_double(text))
       error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff {} value {} is not a number", key, text);
     value[k] = utils::numeric(FLERR, text, false, lmp);
-    const bool positive = (k == 0);    // kn > 0, every other coefficient >= 0
+    const bool positive = (k == KN);    // kn > 0, every other coefficient >= 0
     if (!std::isfinite(value[k]) || value[k] < 0.0 || (positive && value[k] == 0.0))
       error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff {} must be {} 0, got {}", key,
                  positive ? ">" : ">=", text);
     given[k] = true;
   }
-  if (!given[0]) error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff requires keyword kn");
-  if ((value[3] > 0.0) != (value[4] > 0.0) && comm->me == 0)
+  if (!given[KN]) error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff requires keyword kn");
+  if ((value[GAMMAS] > 0.0) != (value[MU] > 0.0) && comm->me == 0)
     error->warning(FLERR, "Pair gran/hooke/cohesive: shear friction needs both gammas and mu; "
-                   "with gammas {} and mu {} types {} {} have none", value[3], value[4], arg[0], arg[1]);
+                   "with gammas {} and mu {} types {} {} have none", value[GAMMAS], value[MU], arg[0],
+                   arg[1]);
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
     for (int j = MAX(jlo, i); j <= jhi; j++) {
-      kn[i][j] = value[0];
-      gamman[i][j] = value[1];
-      range[i][j] = value[2];
-      gammas[i][j] = value[3];
-      mu[i][j] = value[4];
+      for (int k = 0; k < NKEYS; k++) coeffs[k][i][j] = value[k];
       setflag[i][j] = 1;
       count++;
     }
@@ -320,7 +310,7 @@ void PairGranHookeCohesive::init_style()
 double PairGranHookeCohesive::init_one(int i, int j)
 {
   mix(i, j);
-  return maxrad[i] + maxrad[j] + range[i][j];
+  return maxrad[i] + maxrad[j] + coeffs[RANGE][i][j];
 }
 
 /* ----------------------------------------------------------------------
@@ -329,20 +319,16 @@ double PairGranHookeCohesive::init_one(int i, int j)
 
 void PairGranHookeCohesive::mix(int i, int j)
 {
-  if (setflag[i][j] == 0) {
-    kn[i][j] = sqrt(kn[i][i] * kn[j][j]);
-    gamman[i][j] = sqrt(gamman[i][i] * gamman[j][j]);
-    range[i][j] = sqrt(range[i][i] * range[j][j]);
-    gammas[i][j] = sqrt(gammas[i][i] * gammas[j][j]);
-    mu[i][j] = sqrt(mu[i][i] * mu[j][j]);
+  double value[NKEYS];
+  for (int k = 0; k < NKEYS; k++) {
+    double **c = coeffs[k];
+    if (setflag[i][j] == 0) c[i][j] = sqrt(c[i][i] * c[j][j]);
+    c[j][i] = c[i][j];
+    value[k] = c[i][j];
   }
-  kn[j][i] = kn[i][j];
-  gamman[j][i] = gamman[i][j];
-  range[j][i] = range[i][j];
-  gammas[j][i] = gammas[i][j];
-  mu[j][i] = mu[i][j];
   const int np1 = atom->ntypes + 1;
-  params[i * np1 + j] = params[j * np1 + i] = {kn[i][j], gamman[i][j], range[i][j], gammas[i][j], mu[i][j]};
+  params[i * np1 + j] = params[j * np1 + i] = {value[KN], value[GAMMAN], value[RANGE],
+                                               value[GAMMAS], value[MU]};
 }
 
 /* ----------------------------------------------------------------------
@@ -380,6 +366,7 @@ void PairGranHookeCohesive::check_timestep()
 {
   if (comm->me != 0) return;
   const double dt = update->dt;
+  double **const kn = coeffs[KN], **const gamman = coeffs[GAMMAN];
   const int ntypes = atom->ntypes;
   double worst = 0.0, worst_damp = 0.0;
   int wi = 0, wj = 0, di = 0, dj = 0;
@@ -786,8 +773,7 @@ void PairGranHookeCohesive::write_restart(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j]) {
-        const double value[NKEYS] = {kn[i][j], gamman[i][j], range[i][j], gammas[i][j], mu[i][j]};
-        fwrite(value, sizeof(double), NKEYS, fp);
+        for (auto &c : coeffs) fwrite(&c[i][j], sizeof(double), 1, fp);
       }
     }
 }
@@ -805,11 +791,7 @@ void PairGranHookeCohesive::read_restart(FILE *fp)
         double value[NKEYS];
         if (me == 0) utils::sfread(FLERR, value, sizeof(double), NKEYS, fp, nullptr, error);
         MPI_Bcast(value, NKEYS, MPI_DOUBLE, 0, world);
-        kn[i][j] = value[0];
-        gamman[i][j] = value[1];
-        range[i][j] = value[2];
-        gammas[i][j] = value[3];
-        mu[i][j] = value[4];
+        for (int k = 0; k < NKEYS; k++) coeffs[k][i][j] = value[k];
       }
     }
 }
@@ -829,19 +811,22 @@ void PairGranHookeCohesive::read_restart_settings(FILE *fp)
    data files store the keywords, so read_data passes them back to coeff()
 ------------------------------------------------------------------------- */
 
+std::string PairGranHookeCohesive::keyword_line(int i, int j) const
+{
+  std::string line;
+  for (int k = 0; k < NKEYS; k++) line += fmt::format(" {} {:.17g}", KEYWORDS[k], coeffs[k][i][j]);
+  return line;
+}
+
 void PairGranHookeCohesive::write_data(FILE *fp)
 {
-  for (int i = 1; i <= atom->ntypes; i++)
-    fmt::print(fp, "{} kn {:.17g} gamman {:.17g} range {:.17g} gammas {:.17g} mu {:.17g}\n", i,
-               kn[i][i], gamman[i][i], range[i][i], gammas[i][i], mu[i][i]);
+  for (int i = 1; i <= atom->ntypes; i++) fmt::print(fp, "{}{}\n", i, keyword_line(i, i));
 }
 
 void PairGranHookeCohesive::write_data_all(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++)
-      fmt::print(fp, "{} {} kn {:.17g} gamman {:.17g} range {:.17g} gammas {:.17g} mu {:.17g}\n",
-                 i, j, kn[i][j], gamman[i][j], range[i][j], gammas[i][j], mu[i][j]);
+    for (int j = i; j <= atom->ntypes; j++) fmt::print(fp, "{} {}{}\n", i, j, keyword_line(i, j));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -850,10 +835,7 @@ void *PairGranHookeCohesive::extract(const char *str, int &dim)
 {
   dim = 2;
   for (int k = 0; k < NKEYS; k++)
-    if (strcmp(str, KEYWORDS[k]) == 0) {
-      double **const table[NKEYS] = {kn, gamman, range, gammas, mu};
-      return (void *) table[k];
-    }
+    if (strcmp(str, KEYWORDS[k]) == 0) return (void *) coeffs[k];
   return nullptr;
 }
 

@@ -35,14 +35,17 @@ class PairGranHookeCohesive : public Pair {
     double kn, gamman, range, gammas, mu;
   };
 
-  struct PairBatch;    // pairs collected for the packed kernel (defined in the .cpp)
+  struct PairBatch;    // pairs collected for the packed kernel (pair_gran_hooke_cohesive_packed.h)
+
+  // the pair_coeff keywords, in the order of Param, restart files and data files
+  enum Key { KN, GAMMAN, RANGE, GAMMAS, MU, NKEYS };
 
   // entries of the global vector (compute pair gran/hooke/cohesive)
   enum { NPAIRS, NATTRACT, MAXOVERLAP, PDASHPOT, PFRICTION, NSTATS };
 
  protected:
-  // user coefficients per type pair, as given or mixed; 0 means "term off"
-  double **kn, **gamman, **range, **gammas, **mu;
+  // user coefficients per type pair and keyword, as given or mixed; 0 means "term off"
+  double **coeffs[NKEYS];
   double *maxrad;             // largest radius of each type, sets the cutoff
   double *minmass;            // smallest mass of each type, sets the contact period
   double overlap_warn;        // warn once when an overlap exceeds this fraction of R_i + R_j
@@ -52,11 +55,12 @@ class PairGranHookeCohesive : public Pair {
   int dashpot_on, attract_on, friction_on;    // terms simulated in this run
 
   using Kernel = void (PairGranHookeCohesive::*)();
-  Kernel kernel[4];
+  Kernel kernel[4];           // chosen at init for the active terms; index evflag*2+newton
   PairBatch *batch;           // reused from step to step
-  int uniform;                // index in params of the coefficients of every type pair, or -1           // chosen at init for the active terms; index evflag*2+newton
+  int uniform;                // index in params of the coefficients of every type pair, or -1
 
   void allocate();
+  std::string keyword_line(int, int) const;    // " kn ... mu ..." of type pair i, j
   void mix(int, int);
   void choose_terms();
   void check_timestep();
