@@ -101,6 +101,20 @@ template <int DASHPOT, int FRICTION, int PLANAR> struct Contact {
   }
 };
 
+// the separation of atom i (at xi, yi, zi) from atom j and whether j is closer than reach;
+// in 2D (PLANAR) z is left out
+template <int PLANAR>
+inline bool within(double xi, double yi, double zi, const Vec3 &xj, double reach, double &delx,
+                   double &dely, double &delz, double &rsq)
+{
+  delx = xi - xj.x;
+  dely = yi - xj.y;
+  delz = PLANAR ? 0.0 : zi - xj.z;
+  rsq = delx * delx + dely * dely;
+  if (!PLANAR) rsq += delz * delz;
+  return rsq < reach * reach;
+}
+
 // adds what the pairs of atom i's row summed up to atom i (in 2D no z force, no x, y torque)
 template <int FRICTION, int PLANAR>
 inline void add_row_sums(Vec3 &f, Vec3 *torque, double fx, double fy, double fz, double tx,
@@ -571,15 +585,11 @@ void PairGranHookeCohesive::eval()
       const int first = n;
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
-        const double delx = xi - x[j].x;
-        const double dely = yi - x[j].y;
-        const double delz = PLANAR ? 0.0 : zi - x[j].z;
-        double rsq = delx * delx + dely * dely;
-        if (!PLANAR) rsq += delz * delz;
         const double radj = radius[j];
         double reach = radi + radj;
         if (ATTRACT) reach += uni ? uni->range : prow[type[j]].range;
-        if (rsq >= reach * reach) continue;
+        double delx, dely, delz, rsq;
+        if (!within<PLANAR>(xi, yi, zi, x[j], reach, delx, dely, delz, rsq)) continue;
         if (!uni) bp[n] = prow + type[j];
         bdelx[n] = delx;
         bdely[n] = dely;
@@ -613,16 +623,12 @@ void PairGranHookeCohesive::eval()
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi - x[j].x;
-      const double dely = yi - x[j].y;
-      const double delz = PLANAR ? 0.0 : zi - x[j].z;
-      double rsq = delx * delx + dely * dely;
-      if (!PLANAR) rsq += delz * delz;
       const double radj = radius[j];
       const double radsum = radi + radj;
       const Param &p = prow[type[j]];
       const double reach = ATTRACT ? radsum + p.range : radsum;
-      if (rsq >= reach * reach) continue;
+      double delx, dely, delz, rsq;
+      if (!within<PLANAR>(xi, yi, zi, x[j], reach, delx, dely, delz, rsq)) continue;
 
       if (rsq <= COINCIDENT * COINCIDENT * radsum * radsum) coincident(i, j);
       const double r = sqrt(rsq);
