@@ -1,6 +1,12 @@
 # Smoke test of the benchmark suite (tools/bench): the tiniest sizes, one repeat, serial, no
-# callgrind; it checks that the suite runs and writes its table, it times nothing.
+# callgrind.  It checks that the suite runs every scene and writes its tables (the suite's own
+# check of its output sets the exit code); it asserts no time, so the load of the machine
+# cannot fail it.
 add_test(NAME bench_tiny COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/bench --tiny
   --no-callgrind --no-mpi --out ${CMAKE_CURRENT_BINARY_DIR}/bench-tiny)
-set_tests_properties(bench_tiny PROPERTIES ENVIRONMENT "${test_env}" LABELS bench TIMEOUT 120
-  PASS_REGULAR_EXPRESSION "wrote .*bench.md")
+set_tests_properties(bench_tiny PROPERTIES ENVIRONMENT "${test_env}" LABELS bench TIMEOUT 600)
+
+# the tables when a section was too short to time (0 CPU time): reported, never divided by
+add_test(NAME bench_too_short_runs COMMAND ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench/test_tables.py -v)
+set_tests_properties(bench_too_short_runs PROPERTIES ENVIRONMENT "${test_env}" LABELS bench)
