@@ -13,8 +13,17 @@ add_library(liblammps SHARED IMPORTED)
 set_target_properties(liblammps PROPERTIES IMPORTED_LOCATION "${LAMMPS_BINARY_DIR}/liblammps.so")
 
 set(plugin_file "$<TARGET_FILE:grancohesiveplugin>")
+# every test writes under this build folder only (GRANCOH_TMP: the scripts' scratch folders;
+# TEST_TMPDIR: GoogleTest's TempDir(), one folder per program), so two suites on one machine
+# never share a path
+set(test_tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 set(test_env "GRANCOH_BUILD=${CMAKE_BINARY_DIR}" "GRANCOH_LMP=${LAMMPS_BINARY_DIR}/lmp"
+  "GRANCOH_TMP=${test_tmp}"
   "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" "OMPI_MCA_rmaps_base_oversubscribe=1")
+function(gtest_env name out)
+  file(MAKE_DIRECTORY ${test_tmp}/${name})
+  set(${out} "${test_env};TEST_TMPDIR=${test_tmp}/${name}" PARENT_SCOPE)
+endfunction()
 
 function(add_lammps_gtest name)
   add_executable(${name} ${name}.cpp main.cpp)
@@ -23,7 +32,8 @@ function(add_lammps_gtest name)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   add_dependencies(${name} grancohesiveplugin)
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${test_env}" LABELS unit)
+  gtest_env(${name} env)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}" LABELS unit)
 endfunction()
 
 add_lammps_gtest(test_two_body)
@@ -61,6 +71,7 @@ add_deck_test(deck_paper_settings_are_quiet ${decks}/two_discs.in
 foreach(prog test_balance test_crosscheck)
   if(TARGET ${prog})
     add_test(NAME ${prog}_sse2 COMMAND ${prog})
-    set_tests_properties(${prog}_sse2 PROPERTIES ENVIRONMENT "${test_env};GRANCOH_NO_AVX=1" LABELS unit)
+    gtest_env(${prog}_sse2 env)
+    set_tests_properties(${prog}_sse2 PROPERTIES ENVIRONMENT "${env};GRANCOH_NO_AVX=1" LABELS unit)
   endif()
 endforeach()

@@ -3,7 +3,7 @@ set(scene ${CMAKE_CURRENT_SOURCE_DIR}/scene)
 
 # the analysis on synthetic sawtooth, ringing, noise and friction-law signals
 add_test(NAME scene_stickslip_synthetic COMMAND ${Python3_EXECUTABLE} ${scene}/test_stickslip.py -v)
-set_tests_properties(scene_stickslip_synthetic PROPERTIES LABELS scene)
+set_tests_properties(scene_stickslip_synthetic PROPERTIES ENVIRONMENT "${test_env}" LABELS scene)
 
 # tools/sweep on two tiny cells: every run once, a finished run skipped, an unfinished one rerun
 add_test(NAME scene_sweep_resume COMMAND ${Python3_EXECUTABLE} ${scene}/test_sweep.py -v)

@@ -24,6 +24,16 @@ TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))
 LMP = os.path.join(TOP, "tools", "lmp")
 
 
+def scratch():
+    """A fresh working folder for one run, removed afterwards: under $GRANCOH_TMP when set
+    (CTest sets it to tests/tmp of the build folder, so that two suites never share a path),
+    else in the system's temporary folder."""
+    root = os.environ.get("GRANCOH_TMP") or None
+    if root:
+        os.makedirs(root, exist_ok=True)
+    return tempfile.TemporaryDirectory(prefix="grancoh-", dir=root)
+
+
 def run(deck, np, variables, workdir):
     cmd = [LMP, "-in", os.path.abspath(deck), "-log", "log.lammps", "-echo", "screen"]
     for name, value in variables:
@@ -112,7 +122,7 @@ def main():
     args = ap.parse_args()
 
     failures = []
-    with tempfile.TemporaryDirectory() as work:
+    with scratch() as work:
         base_vars = args.var + (grid_vars(args.grid) if args.grid else [])
         rc, out = run(args.deck, args.np, base_vars, work)
         print(out[-4000:])
@@ -133,7 +143,7 @@ def main():
         what = f"{args.np} ranks" + (f" ({args.grid})" if args.grid else "")
         others = [(np, None) for np in args.same_as_np] + [(int(np), g) for np, g in args.same_as_grid]
         for np, grid in others:
-            with tempfile.TemporaryDirectory() as work2:
+            with scratch() as work2:
                 rc2, out2 = run(args.deck, np, args.var + (grid_vars(grid) if grid else []), work2)
             if rc2 != 0:
                 failures.append(f"the run on {np} ranks failed:\n{out2[-2000:]}")
@@ -143,7 +153,7 @@ def main():
             if msg:
                 failures.append(msg)
         if args.compare_deck:
-            with tempfile.TemporaryDirectory() as work2:
+            with scratch() as work2:
                 rc2, out2 = run(args.compare_deck, args.np, args.var, work2)
             if rc2 != 0:
                 failures.append(f"{args.compare_deck} failed:\n{out2[-2000:]}")

@@ -24,10 +24,9 @@ import math
 import os
 import re
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from run_deck import finish, run, thermo_rows    # noqa: E402
+from run_deck import finish, run, scratch, thermo_rows    # noqa: E402
 
 TROUBLE = re.compile(r"^ERROR.*$|Lost atoms", re.MULTILINE)
 
@@ -103,7 +102,7 @@ def main():
     args = ap.parse_args()
 
     failures = []
-    with tempfile.TemporaryDirectory() as work:
+    with scratch() as work:
         rc, out = run(args.deck, args.np, args.var, work)
     print(out[-5000:])
     if not args.may_fail and (rc != 0 or "Total wall time" not in out):
@@ -142,7 +141,7 @@ def main():
         if not worst <= float(limit):
             failures.append(f"max |{col}| = {worst:.4g} exceeds {limit}")
     if args.compare_var:
-        with tempfile.TemporaryDirectory() as work2:
+        with scratch() as work2:
             changed = dict(args.compare_var)
             variables = [[k, v] for k, v in args.var if k not in changed] + args.compare_var
             rc2, out2 = run(args.deck, args.np, variables, work2)

@@ -10,11 +10,12 @@ import argparse
 import os
 import subprocess
 import sys
-import tempfile
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(TOP, "tools"))
 import stickslip  # noqa: E402
+sys.path.insert(0, os.path.join(TOP, "tests", "decks"))
+from run_deck import scratch  # noqa: E402
 
 
 def main():
@@ -29,7 +30,7 @@ def main():
         cmd += ["-var", name, value]
     if args.np > 1:
         cmd = ["mpirun", "--oversubscribe", "-np", str(args.np)] + cmd
-    with tempfile.TemporaryDirectory() as work:
+    with scratch() as work:
         proc = subprocess.run(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                               text=True, timeout=900)
         print(proc.stdout[-2500:])

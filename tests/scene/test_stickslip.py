@@ -3,13 +3,14 @@
 import json
 import os
 import sys
-import tempfile
 import unittest
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 import stickslip  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "decks"))
+from run_deck import scratch  # noqa: E402
 
 
 def sawtooth(period=3.0, crit=2.5e5, drop=2.0e5, t_end=20.0, dt=0.005, ring=0.0, noise=0.0, seed=1):
@@ -106,7 +107,7 @@ class SweepTable(unittest.TestCase):
         open(os.path.join(folder, "done"), "w").write("12.5 s wall clock\n")
 
     def test_flags_and_values(self):
-        with tempfile.TemporaryDirectory() as top:
+        with scratch() as top:
             self.make_run(top, "p1e4", "1e4", 46.7, 1e4)
             self.make_run(top, "thrown", "10", 300.0, 10.0)     # the slab flew off
             self.make_run(top, "unloaded", "1e3", 46.7, 50.0)   # the wall does not carry p

@@ -3,12 +3,13 @@
 import os
 import subprocess
 import sys
-import tempfile
 import unittest
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SWEEP = os.path.join(TOP, "tools", "sweep")
 DECK = os.path.join(TOP, "examples", "shearcell", "in.shearcell")
+sys.path.insert(0, os.path.join(TOP, "tests", "decks"))
+from run_deck import scratch  # noqa: E402
 
 
 def sweep(folder):
@@ -21,7 +22,7 @@ def sweep(folder):
 
 class Sweep(unittest.TestCase):
     def test_resume(self):
-        with tempfile.TemporaryDirectory() as top:
+        with scratch() as top:
             first = sweep(top)
             self.assertEqual(first.returncode, 0)
             self.assertIn("2 runs, 0 already done, 2 to run", first.stdout)
