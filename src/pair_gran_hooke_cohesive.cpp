@@ -10,6 +10,8 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "fix.h"
+#include "modify.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
@@ -151,11 +153,16 @@ PairGranHookeCohesive::PairGranHookeCohesive(LAMMPS *lmp) : Pair(lmp)
   svector = new double[single_extra];
 
   for (auto &c : coeffs) c = nullptr;
-  maxrad = minmass = nullptr;
-  params = nullptr;
+  maxrad = minmass = growth = typerange = nullptr;
+  cutinit = nullptr;
+  handled = nullptr;
+  maxrange = 0.0;
+  cutoff_min = 0.0;
   overlap_warn = 0.25;
   overlap_warned = 0;
-  dashpot_on = attract_on = friction_on = 0;
+  sized = terms_stale = 0;
+  params = nullptr;
+  dashpot_on = attract_on = friction_on = special_on = 0;
   for (auto &k : kernel) k = nullptr;
   batch = new PairBatch;
   uniform = -1;
@@ -173,6 +180,10 @@ PairGranHookeCohesive::~PairGranHookeCohesive()
     for (auto &c : coeffs) memory->destroy(c);
     memory->destroy(maxrad);
     memory->destroy(minmass);
+    memory->destroy(growth);
+    memory->destroy(cutinit);
+    memory->destroy(typerange);
+    memory->destroy(handled);
   }
   memory->destroy(params);
   delete batch;
@@ -190,38 +201,55 @@ void PairGranHookeCohesive::allocate()
     memory->create(coeffs[k], np1, np1, fmt::format("pair:{}", KEYWORDS[k]).c_str());
   memory->create(maxrad, np1, "pair:maxrad");
   memory->create(minmass, np1, "pair:minmass");
+  memory->create(growth, np1, "pair:growth");
+  memory->create(cutinit, np1, np1, "pair:cutinit");
+  memory->create(typerange, np1, "pair:typerange");
+  memory->create(handled, np1, "pair:handled");
   for (int i = 0; i < np1; i++) {
-    maxrad[i] = 0.0;
+    maxrad[i] = growth[i] = typerange[i] = 0.0;
     minmass[i] = BIG;
+    handled[i] = 0;
     for (int j = 0; j < np1; j++) {
       setflag[i][j] = 0;
+      cutinit[i][j] = 0.0;
       for (auto &c : coeffs) c[i][j] = 0.0;
     }
   }
 }
 
 /* ----------------------------------------------------------------------
-   pair_style gran/hooke/cohesive [overlap/warn fraction]
+   pair_style gran/hooke/cohesive [overlap/warn fraction] [cutoff distance]
+   a re-issued pair_style starts from the defaults again
 ------------------------------------------------------------------------- */
 
 void PairGranHookeCohesive::settings(int narg, char **arg)
 {
-  int iarg = 0;
-  while (iarg < narg) {
+  overlap_warn = 0.25;
+  cutoff_min = 0.0;
+  bool have_warn = false, have_cutoff = false;
+  for (int iarg = 0; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
+    bool *given = key == "overlap/warn" ? &have_warn : key == "cutoff" ? &have_cutoff : nullptr;
+    if (!given)
+      error->all(FLERR, "Pair gran/hooke/cohesive: unknown pair_style keyword {} "
+                 "(expected overlap/warn or cutoff)", key);
+    if (*given) error->all(FLERR, "Pair gran/hooke/cohesive: pair_style keyword {} given twice", key);
+    *given = true;
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Pair gran/hooke/cohesive: keyword {} needs a value", key);
+    const char *text = arg[iarg + 1];
+    if (!utils::is_double(text))
+      error->all(FLERR, "Pair gran/hooke/cohesive: {} value {} is not a number", key, text);
+    const double value = utils::numeric(FLERR, text, false, lmp);
     if (key == "overlap/warn") {
-      if (iarg + 1 >= narg)
-        error->all(FLERR, "Pair style gran/hooke/cohesive: keyword overlap/warn needs a value");
-      if (!utils::is_double(arg[iarg + 1]))
-        error->all(FLERR, "Pair style gran/hooke/cohesive: overlap/warn value {} is not a number",
-                   arg[iarg + 1]);
-      overlap_warn = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (overlap_warn <= 0.0)
-        error->all(FLERR, "Pair style gran/hooke/cohesive: overlap/warn must be > 0, got {}",
-                   arg[iarg + 1]);
-      iarg += 2;
-    } else
-      error->all(FLERR, "Pair style gran/hooke/cohesive: unknown keyword {}", key);
+      if (!(value > 0.0))
+        error->all(FLERR, "Pair gran/hooke/cohesive: overlap/warn must be > 0, got {}", text);
+      overlap_warn = value;
+    } else {
+      if (!(value >= 0.0) || !std::isfinite(value))
+        error->all(FLERR, "Pair gran/hooke/cohesive: cutoff must be >= 0, got {}", text);
+      cutoff_min = value;
+    }
   }
 }
 
@@ -253,6 +281,8 @@ void PairGranHookeCohesive::coeff(int narg, char **arg)
     const char *text = arg[iarg + 1];
     if (!utils::is_double(text))
       error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff {} value {} is not a number", key, text);
+    if (given[k])
+      error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff keyword {} given twice", key);
     value[k] = utils::numeric(FLERR, text, false, lmp);
     const bool positive = (k == KN);    // kn > 0, every other coefficient >= 0
     if (!std::isfinite(value[k]) || value[k] < 0.0 || (positive && value[k] == 0.0))
@@ -289,9 +319,17 @@ void PairGranHookeCohesive::init_style()
   // within the attraction range are found as well
   neighbor->add_request(this);
 
-  // per type: the largest radius sets the cutoff, the smallest mass the contact period
+  // per type: the largest radius sets the cutoff, the smallest mass the contact period;
+  // particles that fix pour or fix deposit will insert count with their largest radius
   const int ntypes = atom->ntypes;
   std::vector<double> rad(ntypes + 1, 0.0), mass(ntypes + 1, BIG);
+  for (const char *style : {"^pour", "^deposit"})
+    for (const auto &fix : modify->get_fix_by_style(style))
+      for (int t = 1; t <= ntypes; t++) {
+        int itype = t;
+        const auto *r = (const double *) fix->extract("radius", itype);
+        if (r) rad[t] = MAX(rad[t], *r);
+      }
   const double *radius = atom->radius;
   const int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -308,23 +346,118 @@ void PairGranHookeCohesive::init_style()
   memory->destroy(params);
   memory->create(params, np1 * np1, "pair:params");
   for (int k = 0; k < np1 * np1; k++) params[k] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  for (int i = 0; i < np1; i++) handled[i] = 0;
+  check_pair_modify();
+  maxrange = 0.0;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++)
-      if (setflag[i][j] || (setflag[i][i] && setflag[j][j])) mix(i, j);
-  choose_terms();
+      if (setflag[i][j] || (setflag[i][i] && setflag[j][j])) {
+        mix(i, j);
+        handled[i] = handled[j] = 1;
+        maxrange = MAX(maxrange, coeffs[RANGE][i][j]);
+      }
+  for (int i = 1; i <= ntypes; i++) {
+    typerange[i] = 0.0;
+    for (int j = 1; j <= ntypes; j++)
+      if (handled[i] && handled[j]) typerange[i] = MAX(typerange[i], coeffs[RANGE][i][j]);
+  }
+
+  // a range beyond the box is no short-range attraction (and LAMMPS's bins would fail)
+  const double *prd = domain->prd;
+  const double box = domain->dimension == 2 ? MIN(prd[0], prd[1]) : MIN(prd[0], MIN(prd[1], prd[2]));
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++)
+      if (handled[i] && handled[j] && coeffs[RANGE][i][j] >= box)
+        error->all(FLERR, "Pair gran/hooke/cohesive: range {} of types {} {} is not shorter than "
+                   "the box ({}): the attraction must be short-ranged",
+                   coeffs[RANGE][i][j], i, j, box);
+
+  sized = 0;
+  special_on = 0;
+  if (atom->molecular != Atom::ATOMIC)
+    for (int k = 1; k < 4; k++)
+      if (force->special_lj[k] != 1.0) special_on = 1;
+  update_terms();
+  check_timestep();
 
   overlap_warned = 0;
+  pending_warning.clear();
+  pending_error.clear();
+}
+
+/* ----------------------------------------------------------------------
+   pair_modify settings that mean nothing for a contact force are refused
+   where they would change the physics
+------------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::check_pair_modify()
+{
+  if (tail_flag)
+    error->all(FLERR, "Pair gran/hooke/cohesive: pair_modify tail yes is not supported: "
+               "a contact force has no long-range tail");
+  if (offset_flag && comm->me == 0)
+    error->warning(FLERR, "Pair gran/hooke/cohesive: pair_modify shift yes changes nothing: the "
+                   "energy is zero at the cutoff already");
+  if (mix_flag == GEOMETRIC) return;
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i + 1; j <= ntypes; j++)
+      if (!setflag[i][j] && setflag[i][i] && setflag[j][j])
+        error->all(FLERR, "Pair gran/hooke/cohesive: pair_modify mix {} is not supported (only "
+                   "geometric): set types {} {} with pair_coeff",
+                   mix_flag == ARITHMETIC ? "arithmetic" : "sixthpower", i, j);
 }
 
 /* ----------------------------------------------------------------------
    pairs never set by pair_coeff take geometric means of the I I and J J
-   values: a term off for either type is off for the pair
+   values: a term off for either type is off for the pair.  Called at init
+   and by fix adapt (through Pair::reinit(), also under pair_style hybrid):
+   the cutoff is sized at init, and adapted coefficients may not outgrow it
 ------------------------------------------------------------------------- */
 
 double PairGranHookeCohesive::init_one(int i, int j)
 {
   mix(i, j);
-  return maxrad[i] + maxrad[j] + coeffs[RANGE][i][j];
+  terms_stale = 1;
+
+  // a type with no atoms and none to be inserted: the largest contact distance, so that
+  // LAMMPS's neighbor bins stay sized for the particles there are
+  double cut = maxrad[i] + maxrad[j];
+  if (maxrad[i] == 0.0 || maxrad[j] == 0.0)
+    for (int k = 1; k <= atom->ntypes; k++) cut = MAX(cut, 2.0 * maxrad[k]);
+  cut += coeffs[RANGE][i][j];
+  if (!sized) {
+    cut = MAX(cut, cutoff_min);
+    cutinit[i][j] = cutinit[j][i] = cut;
+  } else if (cut > cutinit[i][j] * (1.0 + 1.0e-12)) {
+    error->all(FLERR, "Pair gran/hooke/cohesive: range {} of types {} {} (set by fix adapt) "
+               "reaches beyond the cutoff {} the neighbor lists were built for: set "
+               "pair_style gran/hooke/cohesive cutoff {} or more",
+               coeffs[RANGE][i][j], i, j, cutinit[i][j], cut);
+  }
+  return cutinit[i][j];
+}
+
+// the run's neighbor lists are sized: from here on the cutoffs stay
+void PairGranHookeCohesive::setup()
+{
+  sized = 1;
+  update_growth();
+}
+
+/* ----------------------------------------------------------------------
+   neighbor multi with collection/interval: an atom's interaction reach, and
+   the reach of two atoms of the given radii
+------------------------------------------------------------------------- */
+
+double PairGranHookeCohesive::atom2cut(int i)
+{
+  return 2.0 * atom->radius[i] + typerange[atom->type[i]];
+}
+
+double PairGranHookeCohesive::radii2cut(double r1, double r2)
+{
+  return r1 + r2 + maxrange;
 }
 
 /* ----------------------------------------------------------------------
@@ -346,10 +479,11 @@ void PairGranHookeCohesive::mix(int i, int j)
 }
 
 /* ----------------------------------------------------------------------
-   a term no type pair uses is not simulated: pick the kernel without it
+   a term no type pair uses is not simulated: pick the kernel without it;
+   at init and again after fix adapt changed a coefficient
 ------------------------------------------------------------------------- */
 
-void PairGranHookeCohesive::choose_terms()
+void PairGranHookeCohesive::update_terms()
 {
   const int np1 = atom->ntypes + 1;
   dashpot_on = attract_on = friction_on = 0;
@@ -366,27 +500,54 @@ void PairGranHookeCohesive::choose_terms()
   if ((dashpot_on || friction_on) && !comm->ghost_velocity)
     error->all(FLERR, "Pair gran/hooke/cohesive with gamman or gammas requires ghost atoms to "
                "store velocities: use comm_modify vel yes");
-  check_timestep();
-  pick_kernels();
+  select_kernels();
+  if (sized) update_growth();
+  terms_stale = 0;
+}
+
+/* ----------------------------------------------------------------------
+   how far the atoms of each type may grow (fix adapt diameter) before a pair
+   could reach beyond the cutoff: half the smallest slack of its type pairs
+------------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::update_growth()
+{
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++) {
+    growth[i] = BIG;
+    for (int j = 1; j <= ntypes; j++) {
+      if (!handled[i] || !handled[j]) continue;
+      const double slack = cutinit[i][j] - (maxrad[i] + maxrad[j] + coeffs[RANGE][i][j]);
+      growth[i] = MIN(growth[i], 0.5 * MAX(slack, 0.0));
+    }
+  }
 }
 
 /* ----------------------------------------------------------------------
    warn when dt resolves the fastest contact poorly: the undamped period
    2 pi sqrt(m_eff / kn) of the two lightest particles of a type pair, and
-   the dashpot's relaxation time m_eff / gamman
+   the relaxation times m_eff / gamman of the dashpot and m_eff / gammas of
+   the shear friction
 ------------------------------------------------------------------------- */
 
 void PairGranHookeCohesive::check_timestep()
 {
   if (comm->me != 0) return;
   const double dt = update->dt;
-  double **const kn = coeffs[KN], **const gamman = coeffs[GAMMAN];
+  double **const kn = coeffs[KN];
   const int ntypes = atom->ntypes;
-  double worst = 0.0, worst_damp = 0.0;
-  int wi = 0, wj = 0, di = 0, dj = 0;
-  double period = 0.0, relax = 0.0;
+  double worst = 0.0, period = 0.0;
+  int wi = 0, wj = 0;
+  struct Relax {
+    const char *name;
+    double **gamma;
+    double worst, time;
+    int i, j;
+  } relax[2] = {{"gamman", coeffs[GAMMAN], 0.0, 0.0, 0, 0},
+                {"gammas", coeffs[GAMMAS], 0.0, 0.0, 0, 0}};
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
+      if (!handled[i] || !handled[j]) continue;
       if (minmass[i] >= BIG || minmass[j] >= BIG) continue;    // no atoms of this type
       const double meff = minmass[i] * minmass[j] / (minmass[i] + minmass[j]);
       const double t = 2.0 * MY_PI * sqrt(meff / kn[i][j]);
@@ -396,22 +557,24 @@ void PairGranHookeCohesive::check_timestep()
         wi = i;
         wj = j;
       }
-      if (gamman[i][j] > 0.0 && dt * gamman[i][j] / meff > worst_damp) {
-        worst_damp = dt * gamman[i][j] / meff;
-        relax = meff / gamman[i][j];
-        di = i;
-        dj = j;
-      }
+      for (auto &r : relax)
+        if (r.gamma[i][j] > 0.0 && dt * r.gamma[i][j] / meff > r.worst) {
+          r.worst = dt * r.gamma[i][j] / meff;
+          r.time = meff / r.gamma[i][j];
+          r.i = i;
+          r.j = j;
+        }
     }
   if (worst > DT_WARN)
     error->warning(FLERR, "Pair gran/hooke/cohesive: timestep {} is {:.3g} of the shortest contact "
                    "period {:.4g} (types {} {}, kn {}, lightest mass {}); keep it below {} of the "
                    "period for accuracy (a lone pair turns unstable at 1/pi, a dense packing near 0.18)",
                    dt, worst, period, wi, wj, kn[wi][wj], MIN(minmass[wi], minmass[wj]), DT_WARN);
-  if (worst_damp > 1.0)
-    error->warning(FLERR, "Pair gran/hooke/cohesive: timestep {} exceeds the dashpot relaxation "
-                   "time m_eff/gamman = {:.4g} of types {} {}: the dashpot is integrated unstably",
-                   dt, relax, di, dj);
+  for (const auto &r : relax)
+    if (r.worst > 1.0)
+      error->warning(FLERR, "Pair gran/hooke/cohesive: timestep {} exceeds the relaxation time "
+                     "m_eff/{} = {:.4g} of types {} {}: the {} is integrated unstably", dt, r.name,
+                     r.time, r.i, r.j, r.gamma == coeffs[GAMMAN] ? "dashpot" : "shear friction");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -419,14 +582,19 @@ void PairGranHookeCohesive::check_timestep()
 template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR>
 void PairGranHookeCohesive::set_kernels()
 {
-  kernel[0] = &PairGranHookeCohesive::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 0>;
-  kernel[1] = &PairGranHookeCohesive::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 1>;
-  kernel[2] = &PairGranHookeCohesive::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 0>;
-  kernel[3] = &PairGranHookeCohesive::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 1>;
+  using P = PairGranHookeCohesive;
+  kernel[0] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 0, 0>;
+  kernel[1] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 1, 0>;
+  kernel[2] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 0, 0>;
+  kernel[3] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 1, 0>;
+  kernel[4] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 0, 1>;
+  kernel[5] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 1, 1>;
+  kernel[6] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 0, 1>;
+  kernel[7] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 1, 1>;
 }
 
 // the kernel for the terms in use and the dimension (2D: the planar kernel)
-void PairGranHookeCohesive::pick_kernels()
+void PairGranHookeCohesive::select_kernels()
 {
   // one set of coefficients for every type pair this style handles (kn > 0): the packed
   // kernel then broadcasts it instead of looking it up per pair
@@ -445,12 +613,12 @@ void PairGranHookeCohesive::pick_kernels()
   if (!same) uniform = -1;
 
   if (domain->dimension == 2)
-    pick_terms<1>();
+    select_kernels_for<1>();
   else
-    pick_terms<0>();
+    select_kernels_for<0>();
 }
 
-template <int PLANAR> void PairGranHookeCohesive::pick_terms()
+template <int PLANAR> void PairGranHookeCohesive::select_kernels_for()
 {
   switch (dashpot_on * 4 + attract_on * 2 + friction_on) {
     case 0: set_kernels<0, 0, 0, PLANAR>(); break;
@@ -469,9 +637,16 @@ template <int PLANAR> void PairGranHookeCohesive::pick_terms()
 void PairGranHookeCohesive::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  const int index = (evflag ? 2 : 0) + (force->newton_pair ? 1 : 0);
+  if (terms_stale) update_terms();
+  const int index = (special_on ? 4 : 0) + (evflag ? 2 : 0) + (force->newton_pair ? 1 : 0);
   (this->*kernel[index])();
   if (vflag_fdotr) virial_fdotr_compute();
+
+  // check points, the same step on every rank: a new neighbor list, an energy step, the
+  // run's last step; there what any rank found is written by rank 0
+  const bool rebuilt = neighbor->ago == 0;
+  if (rebuilt) check_radii();
+  if (rebuilt || eflag_global || update->ntimestep == update->laststep) report_pending(eflag_global);
 }
 
 /* ----------------------------------------------------------------------
@@ -479,9 +654,11 @@ void PairGranHookeCohesive::compute(int eflag, int vflag)
    PLANAR (dimension 2): x, y forces and the z torque only; LAMMPS keeps z,
    v_z, w_x, w_y at zero in 2D (fix enforce2d), so this is the 3D kernel
    with its exact zeros left out: the same numbers, bit for bit
+   SPECIAL: special bonds scale a pair by its special_lj factor (0: no contact)
 ------------------------------------------------------------------------- */
 
-template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, int EVFLAG, int NEWTON_PAIR>
+template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, int EVFLAG, int NEWTON_PAIR,
+          int SPECIAL>
 void PairGranHookeCohesive::eval()
 {
   constexpr int VEL = DASHPOT || FRICTION;
@@ -501,6 +678,7 @@ void PairGranHookeCohesive::eval()
   const int *_noalias const numneigh = list->numneigh;
   int **const firstneigh = list->firstneigh;
 
+  const double *const special_lj = force->special_lj;
   const bool stats = EVFLAG && eflag_global;
   double tally[NSTATS] = {0.0, 0.0, 0.0, 0.0, 0.0};
 
@@ -508,7 +686,7 @@ void PairGranHookeCohesive::eval()
   // steps without energy or virial, with friction: the packed kernel; the scalar loop below
   // does the rest.  Without friction (one sqrt and one division per pair) collecting the pairs
   // costs more than the lanes save: 10 % more instructions in 2D and 3D, no faster in time
-  if (!EVFLAG && FRICTION) {
+  if (!EVFLAG && FRICTION && !SPECIAL) {
     // room for a full batch plus the longest possible row: the arrays stay put during the step
     PairBatch &b = *batch;
     b.reserve(PairBatch::SIZE + neighbor->oneatom + 1);
@@ -544,8 +722,11 @@ void PairGranHookeCohesive::eval()
           const int j = bj[k];
           if (check) {
             const double radsum = bradi[k] + bradj[k];
-            if (brsq[k] <= coincident2 * radsum * radsum) coincident(i, j);
-            if (b.delta[k] < -warn * radsum) check_overlap(i, j, b.delta[k], radsum);
+            if (brsq[k] <= coincident2 * radsum * radsum) {
+              record_coincident(i, j);    // no normal: the pair is left out
+              continue;
+            }
+            if (b.delta[k] < -warn * radsum) record_overlap(i, j, b.delta[k], radsum);
           }
           fxi += fx[k];
           fyi += fy[k];
@@ -622,6 +803,11 @@ void PairGranHookeCohesive::eval()
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, txi = 0.0, tyi = 0.0, tzi = 0.0;
 
     for (int jj = 0; jj < jnum; jj++) {
+      double factor = 1.0;
+      if (SPECIAL) {
+        factor = special_lj[sbmask(jlist[jj])];
+        if (factor == 0.0) continue;
+      }
       const int j = jlist[jj] & NEIGHMASK;
       const double radj = radius[j];
       const double radsum = radi + radj;
@@ -630,12 +816,15 @@ void PairGranHookeCohesive::eval()
       double delx, dely, delz, rsq;
       if (!within<PLANAR>(xi, yi, zi, x[j], reach, delx, dely, delz, rsq)) continue;
 
-      if (rsq <= COINCIDENT * COINCIDENT * radsum * radsum) coincident(i, j);
+      if (rsq <= COINCIDENT * COINCIDENT * radsum * radsum) {
+        record_coincident(i, j);    // no normal: the pair is left out
+        continue;
+      }
       const double r = sqrt(rsq);
       const double rinv = 1.0 / r;
       const double n[3] = {delx * rinv, dely * rinv, PLANAR ? 0.0 : delz * rinv};
       const double delta = r - radsum;
-      if (delta < -warn * radsum) check_overlap(i, j, delta, radsum);
+      if (delta < -warn * radsum) record_overlap(i, j, delta, radsum);
 
       double dv[3] = {0.0, 0.0, 0.0}, wsum[3] = {0.0, 0.0, 0.0};
       if (VEL) {
@@ -652,9 +841,14 @@ void PairGranHookeCohesive::eval()
       }
       const Contact<DASHPOT, FRICTION, PLANAR> c(p, n, delta, dv, wsum);
 
-      const double fx = c.fn * n[0] + c.ft[0];
-      const double fy = c.fn * n[1] + c.ft[1];
-      const double fz = PLANAR ? 0.0 : c.fn * n[2] + c.ft[2];
+      double fx = c.fn * n[0] + c.ft[0];
+      double fy = c.fn * n[1] + c.ft[1];
+      double fz = PLANAR ? 0.0 : c.fn * n[2] + c.ft[2];
+      if (SPECIAL) {
+        fx *= factor;
+        fy *= factor;
+        fz *= factor;
+      }
       fxi += fx;
       fyi += fy;
       if (!PLANAR) fzi += fz;
@@ -667,14 +861,14 @@ void PairGranHookeCohesive::eval()
 
       if (FRICTION) {
         // torque on i: -(R_i + delta/2) n x F_t; on j: -(R_j + delta/2) n x F_t
-        const double cz = n[0] * c.ft[1] - n[1] * c.ft[0];
+        const double cz = factor * (n[0] * c.ft[1] - n[1] * c.ft[0]);
         const double li = radi + 0.5 * delta;
         const double lj = radj + 0.5 * delta;
         tzi -= li * cz;
         if (jown) torque[j].z -= lj * cz;
         if (!PLANAR) {
-          const double cx = n[1] * c.ft[2] - n[2] * c.ft[1];
-          const double cy = n[2] * c.ft[0] - n[0] * c.ft[2];
+          const double cx = factor * (n[1] * c.ft[2] - n[2] * c.ft[1]);
+          const double cy = factor * (n[2] * c.ft[0] - n[0] * c.ft[2]);
           txi -= li * cx;
           tyi -= li * cy;
           if (jown) {
@@ -685,15 +879,16 @@ void PairGranHookeCohesive::eval()
       }
 
       if (EVFLAG) {
-        const double evdwl = eflag_either ? 0.5 * p.kn * (delta * delta - p.range * p.range) : 0.0;
+        const double evdwl =
+            eflag_either ? factor * 0.5 * p.kn * (delta * delta - p.range * p.range) : 0.0;
         ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
         if (stats) {
           const double w = jown ? 1.0 : 0.5;    // a pair shared with another rank counts half
           tally[NPAIRS] += w;
           if (delta > 0.0) tally[NATTRACT] += w;
           tally[MAXOVERLAP] = fmax(tally[MAXOVERLAP], -delta);
-          tally[PDASHPOT] += w * c.pdash;
-          tally[PFRICTION] += w * c.pfric;
+          tally[PDASHPOT] += w * factor * c.pdash;
+          tally[PFRICTION] += w * factor * c.pfric;
         }
       }
     }
@@ -701,35 +896,86 @@ void PairGranHookeCohesive::eval()
     add_row_sums<FRICTION, PLANAR>(f[i], torque ? &torque[i] : nullptr, fxi, fyi, fzi, txi, tyi, tzi);
   }
 
-  if (stats) {
-    // compute pair sums pvector over ranks: the maximum goes to rank 0 alone
-    double maxall;
-    MPI_Allreduce(&tally[MAXOVERLAP], &maxall, 1, MPI_DOUBLE, MPI_MAX, world);
-    tally[MAXOVERLAP] = (comm->me == 0) ? maxall : 0.0;
-    for (int k = 0; k < NSTATS; k++) pvector[k] = tally[k];
-  }
+  if (stats)
+    for (int k = 0; k < NSTATS; k++) pvector[k] = tally[k];    // report_pending() reduces the max
 }
 
 /* ---------------------------------------------------------------------- */
 
-void PairGranHookeCohesive::check_overlap(int i, int j, double delta, double radsum)
+/* ----------------------------------------------------------------------
+   what the force loop finds is kept on the rank that found it (the first of
+   each kind) and written at the next check point by report_pending(); a
+   coincident pair is left out until then
+------------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::record_overlap(int i, int j, double gap, double radsum)
 {
-  if (overlap_warned) return;
-  overlap_warned = 1;
+  if (overlap_warned || !pending_warning.empty()) return;
   const double *xi = atom->x[i];
-  error->warning(FLERR, "Pair gran/hooke/cohesive: overlap {:.6g} of atoms {} and {} exceeds "
-                 "overlap/warn {} of R_i + R_j = {:.6g} at step {} near ({:.6g} {:.6g} {:.6g}); "
-                 "the load is more than the springs carry or dt is too large",
-                 -delta, atom->tag[i], atom->tag[j], overlap_warn, radsum, update->ntimestep,
-                 xi[0], xi[1], xi[2]);
+  pending_warning = fmt::format(
+      "Pair gran/hooke/cohesive: overlap {:.6g} of atoms {} and {} exceeds overlap/warn {} of "
+      "R_i + R_j = {:.6g} at step {} near ({:.6g} {:.6g} {:.6g}); the load is more than the "
+      "springs carry or dt is too large",
+      -gap, atom->tag[i], atom->tag[j], overlap_warn, radsum, update->ntimestep, xi[0], xi[1], xi[2]);
 }
 
-void PairGranHookeCohesive::coincident(int i, int j)
+void PairGranHookeCohesive::record_coincident(int i, int j)
 {
+  if (!pending_error.empty()) return;
   const double *xi = atom->x[i];
-  error->one(FLERR, "Pair gran/hooke/cohesive: atoms {} and {} coincide at step {} "
-             "(at {:.8g} {:.8g} {:.8g}): their normal is undefined",
-             atom->tag[i], atom->tag[j], update->ntimestep, xi[0], xi[1], xi[2]);
+  pending_error = fmt::format("Pair gran/hooke/cohesive: atoms {} and {} coincide at step {} "
+                              "(at {:.8g} {:.8g} {:.8g}): their normal is undefined",
+                              atom->tag[i], atom->tag[j], update->ntimestep, xi[0], xi[1], xi[2]);
+}
+
+// atoms grown (fix adapt diameter) beyond what the cutoff was sized for would lose pairs
+void PairGranHookeCohesive::check_radii()
+{
+  if (!pending_error.empty()) return;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = type[i];
+    if (handled[t] && radius[i] > maxrad[t] + growth[t]) {
+      pending_error = fmt::format(
+          "Pair gran/hooke/cohesive: atom {} of type {} has grown to radius {} at step {}, beyond "
+          "the largest radius {} the neighbor cutoff of its type was sized for: set pair_style "
+          "gran/hooke/cohesive cutoff to the largest R_i + R_j + range the run will reach",
+          atom->tag[i], t, radius[i], update->ntimestep, maxrad[t] + growth[t]);
+      return;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   one collective at a check point: rank 0 writes the first warning and the
+   first error any rank found (the error then stops every rank); on energy
+   steps it also takes the largest overlap to rank 0 for compute pair
+------------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::report_pending(bool with_maxoverlap)
+{
+  const int me = comm->me, nprocs = comm->nprocs;
+  double found[3] = {(double) (pending_warning.empty() ? nprocs : me),
+                     (double) (pending_error.empty() ? nprocs : me),
+                     with_maxoverlap ? -pvector[MAXOVERLAP] : 0.0};
+  MPI_Allreduce(MPI_IN_PLACE, found, 3, MPI_DOUBLE, MPI_MIN, world);
+  if (with_maxoverlap) pvector[MAXOVERLAP] = me == 0 ? -found[2] : 0.0;
+
+  auto from_rank = [&](int root, std::string &text) {
+    int n = (int) text.size();
+    MPI_Bcast(&n, 1, MPI_INT, root, world);
+    text.resize(n);
+    MPI_Bcast(&text[0], n, MPI_CHAR, root, world);
+    return text;
+  };
+  if (found[0] < nprocs) {
+    const std::string text = from_rank((int) found[0], pending_warning);
+    if (me == 0) error->warning(FLERR, text);
+    overlap_warned = 1;
+    pending_warning.clear();
+  }
+  if (found[1] < nprocs) error->all(FLERR, from_rank((int) found[1], pending_error));
 }
 
 /* ----------------------------------------------------------------------
@@ -739,35 +985,39 @@ void PairGranHookeCohesive::coincident(int i, int j)
 ------------------------------------------------------------------------- */
 
 double PairGranHookeCohesive::single(int i, int j, int itype, int jtype, double rsq,
-                                     double /*factor_coul*/, double /*factor_lj*/, double &fforce)
+                                     double /*factor_coul*/, double factor_lj, double &fforce)
 {
   for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
   fforce = 0.0;
+  if (factor_lj == 0.0) return 0.0;    // a special pair switched off
   const Param &p = params[itype * (atom->ntypes + 1) + jtype];
   const double radi = atom->radius[i], radj = atom->radius[j];
   const double radsum = radi + radj;
   const double reach = radsum + p.range;
   if (rsq >= reach * reach) return 0.0;
-  if (rsq <= COINCIDENT * COINCIDENT * radsum * radsum) coincident(i, j);
+  if (rsq <= COINCIDENT * COINCIDENT * radsum * radsum) {
+    record_coincident(i, j);
+    return 0.0;
+  }
 
   const double r = sqrt(rsq);
   const double *xi = atom->x[i], *xj = atom->x[j];
   const double n[3] = {(xi[0] - xj[0]) / r, (xi[1] - xj[1]) / r, (xi[2] - xj[2]) / r};
-  const double delta = r - radsum;
+  const double gap = r - radsum;
   double dv[3] = {0.0, 0.0, 0.0}, wsum[3] = {0.0, 0.0, 0.0};
   if (dashpot_on || friction_on)
     for (int k = 0; k < 3; k++) dv[k] = atom->v[i][k] - atom->v[j][k];
   if (friction_on)
     for (int k = 0; k < 3; k++) wsum[k] = radi * atom->omega[i][k] + radj * atom->omega[j][k];
-  const Contact<1, 1, 0> c(p, n, delta, dv, wsum);
+  const Contact<1, 1, 0> c(p, n, gap, dv, wsum);
 
-  fforce = c.fn / r;
-  svector[0] = c.fn;
-  svector[1] = c.ft[0];
-  svector[2] = c.ft[1];
-  svector[3] = c.ft[2];
-  svector[4] = delta;
-  return 0.5 * p.kn * (delta * delta - p.range * p.range);
+  fforce = factor_lj * c.fn / r;
+  svector[0] = factor_lj * c.fn;
+  svector[1] = factor_lj * c.ft[0];
+  svector[2] = factor_lj * c.ft[1];
+  svector[3] = factor_lj * c.ft[2];
+  svector[4] = gap;
+  return factor_lj * 0.5 * p.kn * (gap * gap - p.range * p.range);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -805,12 +1055,16 @@ void PairGranHookeCohesive::read_restart(FILE *fp)
 void PairGranHookeCohesive::write_restart_settings(FILE *fp)
 {
   fwrite(&overlap_warn, sizeof(double), 1, fp);
+  fwrite(&cutoff_min, sizeof(double), 1, fp);
 }
 
 void PairGranHookeCohesive::read_restart_settings(FILE *fp)
 {
-  if (comm->me == 0) utils::sfread(FLERR, &overlap_warn, sizeof(double), 1, fp, nullptr, error);
-  MPI_Bcast(&overlap_warn, 1, MPI_DOUBLE, 0, world);
+  double value[2];
+  if (comm->me == 0) utils::sfread(FLERR, value, sizeof(double), 2, fp, nullptr, error);
+  MPI_Bcast(value, 2, MPI_DOUBLE, 0, world);
+  overlap_warn = value[0];
+  cutoff_min = value[1];
 }
 
 /* ----------------------------------------------------------------------
@@ -848,5 +1102,6 @@ void *PairGranHookeCohesive::extract(const char *str, int &dim)
 double PairGranHookeCohesive::memory_usage()
 {
   const double np1 = atom->ntypes + 1;
-  return Pair::memory_usage() + np1 * np1 * (6.0 * sizeof(double) + sizeof(int) + sizeof(Param));
+  return Pair::memory_usage() + np1 * np1 * (7.0 * sizeof(double) + sizeof(int) + sizeof(Param)) +
+      np1 * (5.0 * sizeof(double) + sizeof(int));
 }

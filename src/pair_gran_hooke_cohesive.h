@@ -20,6 +20,9 @@ class PairGranHookeCohesive : public Pair {
   void coeff(int, char **) override;
   void init_style() override;
   double init_one(int, int) override;
+  void setup() override;
+  double atom2cut(int) override;
+  double radii2cut(double, double) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
   void write_restart_settings(FILE *) override;
@@ -46,32 +49,49 @@ class PairGranHookeCohesive : public Pair {
  protected:
   // user coefficients per type pair and keyword, as given or mixed; 0 means "term off"
   double **coeffs[NKEYS];
-  double *maxrad;             // largest radius of each type, sets the cutoff
+  double *maxrad;             // largest radius of each type, present or to be inserted
   double *minmass;            // smallest mass of each type, sets the contact period
+  double *growth;             // how far a radius of each type may grow within the cutoff
+  double **cutinit;           // cutoff of each type pair the neighbor lists were sized for
+  double maxrange;            // largest range of any type pair, at init (radii2cut)
+  double *typerange;          // largest range of each type with any type, at init (atom2cut)
+  int *handled;               // 1 for a type this style has a type pair for (not all under hybrid)
+  double cutoff_min;          // pair_style cutoff: the smallest cutoff of every type pair
   double overlap_warn;        // warn once when an overlap exceeds this fraction of R_i + R_j
   int overlap_warned;
+  int sized;                  // cutinit is this run's: fix adapt may not outgrow it
+  int terms_stale;            // coefficients changed (fix adapt): choose terms and kernel anew
+
+  // a warning or error found on this rank, written by rank 0 at the next check point
+  std::string pending_warning, pending_error;
 
   Param *params;              // (ntypes+1)^2 packed copy of the coefficients
   int dashpot_on, attract_on, friction_on;    // terms simulated in this run
+  int special_on;             // special bonds may scale or exclude pairs
 
   using Kernel = void (PairGranHookeCohesive::*)();
-  Kernel kernel[4];           // chosen at init for the active terms; index evflag*2+newton
+  Kernel kernel[8];           // for the active terms; index special*4 + evflag*2 + newton
   PairBatch *batch;           // reused from step to step
   int uniform;                // index in params of the coefficients of every type pair, or -1
 
   void allocate();
   std::string keyword_line(int, int) const;    // " kn ... mu ..." of type pair i, j
   void mix(int, int);
-  void choose_terms();
+  void check_pair_modify();
+  void update_terms();
   void check_timestep();
-  void pick_kernels();
-  void check_overlap(int, int, double, double);
-  [[noreturn]] void coincident(int, int);
+  void select_kernels();
+  void update_growth();
+  void check_radii();
+  void report_pending(bool);
+  void record_overlap(int, int, double, double);
+  void record_coincident(int, int);
 
-  template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, int EVFLAG, int NEWTON_PAIR>
+  template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, int EVFLAG, int NEWTON_PAIR,
+            int SPECIAL>
   void eval();
   template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR> void set_kernels();
-  template <int PLANAR> void pick_terms();
+  template <int PLANAR> void select_kernels_for();
 };
 
 }    // namespace LAMMPS_NS

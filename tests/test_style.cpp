@@ -46,7 +46,7 @@ TEST(BadInput, PairStyleSettings)
 {
   Lammps L;
   pair_setup(L);
-  EXPECT_NE(L.error_of("pair_style gran/hooke/cohesive bogus").find("unknown keyword bogus"), std::string::npos);
+  EXPECT_NE(L.error_of("pair_style gran/hooke/cohesive bogus").find("unknown pair_style keyword bogus"), std::string::npos);
   EXPECT_NE(L.error_of("pair_style gran/hooke/cohesive overlap/warn").find("overlap/warn needs a value"),
             std::string::npos);
   EXPECT_NE(L.error_of("pair_style gran/hooke/cohesive overlap/warn -1").find("overlap/warn must be > 0, got -1"),
