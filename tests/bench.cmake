@@ -2,9 +2,12 @@
 # callgrind.  It checks that the suite runs every scene and writes its tables (the suite's own
 # check of its output sets the exit code); it asserts no time, so the load of the machine
 # cannot fail it.
-add_test(NAME bench_tiny COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/bench --tiny
+# It times pair_style granular and gran/hooke too: it needs the GRANULAR package.
+needs_prefix(granular NEEDS GRANULAR)
+add_test(NAME bench_tiny COMMAND ${granular} ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/bench --tiny
   --no-callgrind --no-mpi --out ${CMAKE_CURRENT_BINARY_DIR}/bench-tiny)
 set_tests_properties(bench_tiny PROPERTIES ENVIRONMENT "${test_env}" LABELS bench TIMEOUT 600)
+needs_skip(bench_tiny "${granular_packages}")
 
 # the tables when a section was too short to time (0 CPU time): reported, never divided by
 add_test(NAME bench_too_short_runs COMMAND ${Python3_EXECUTABLE}

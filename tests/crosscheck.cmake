@@ -1,5 +1,5 @@
 # Cross-checks against LAMMPS's granular styles and serial against MPI (doc/crosscheck.md)
-add_lammps_gtest(test_crosscheck)
+add_lammps_gtest(test_crosscheck NEEDS GRANULAR)    # pair_style granular and gran/hooke
 
 # Serial against MPI: the 2D and 3D shear cells (frozen wall, driven top, range 0.05) give the
 # same thermo output on 1, 2 and 4 ranks and on several processor grids over 1000 steps; the

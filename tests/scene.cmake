@@ -29,11 +29,15 @@ set_tests_properties(scene_shearcell3d_stickslip PROPERTIES ENVIRONMENT "${test_
   TIMEOUT 600)
 
 # the deck's other branches start and run: 3D variant, rotating top row, every term off but kn,
-# rows' velocity and snapshots
+# rows' velocity, and snapshots (dump image: the GRAPHICS package from LAMMPS 2026 on)
 add_deck_test(scene_shearcell3d_smoke ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell3d
   --var shearcell ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
-  --var NT 7 --var NZ 3 --var steps 2000 --var thermo 1000 --var snapevery 2000
+  --var NT 7 --var NZ 3 --var steps 2000 --var thermo 1000
   --expect "Created 168 atoms" --expect "^\\s+2000\\s+0.2\\s+168\\s")
+needs_for(dump_image dump_image.cpp)
+add_deck_test(scene_shearcell_snapshots ${dump_image} ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
+  --var NT 7 --var steps 2000 --var thermo 1000 --var snapevery 1000 --var out cell
+  --expect "^\\s+2000\\s+0.2\\s+56\\s" --expect-files "cell.*.png" 3)
 add_deck_test(scene_shearcell_options ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
   --var NT 7 --var steps 2000 --var thermo 1000 --var toprot 1 --var dashpot 0 --var attract 0
   --var friction 0 --var layerevery 1000 --var ramp 0
@@ -42,5 +46,5 @@ add_deck_test(scene_shearcell_options ${CMAKE_SOURCE_DIR}/examples/shearcell/in.
 # chaotic and round-off grows to O(1) within 2000 steps: that case is left out)
 add_deck_test(scene_shearcell_serial_mpi ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
   --var NT 9 --var steps 3000 --var thermo 500 --same-as-np 2 --rtol 1e-7)
-set_tests_properties(scene_shearcell3d_smoke scene_shearcell_options scene_shearcell_serial_mpi
-  PROPERTIES LABELS "deck;scene")
+set_tests_properties(scene_shearcell3d_smoke scene_shearcell_snapshots scene_shearcell_options
+  scene_shearcell_serial_mpi PROPERTIES LABELS "deck;scene")

@@ -12,8 +12,6 @@
 // and angular velocities.  The measured numbers are printed ("[measured] ...").
 #include "reference_model.h"
 
-#include "domain.h"
-
 #include <cstdio>
 #include <functional>
 
@@ -379,8 +377,7 @@ TEST_P(Crosscheck, GranHookeEqualMassesTorqueDiffersByTheLever)
   const Snap a = run_scene(s, Masses::Equal, cohesive(c), 0, [&](Lammps &L) {
     for (const auto &[ti, tj, q] : pair_local(L, "p2 p3 p4 p5")) {
       // n from i to j's image; pair/local's dx would point from the lower to the higher id
-      Vec del = L.position(ti) - L.position(tj);
-      L.lmp->domain->minimum_image(del[0], del[1], del[2]);
+      const Vec del = separation(s, L.position(ti), L.position(tj));
       const Vec n = (1.0 / norm(del)) * del;
       const Vec ft{q[0], q[1], q[2]};
       const Vec dt = (-0.5 * q[3]) * cross(n, ft);

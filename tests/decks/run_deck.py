@@ -4,8 +4,10 @@
   run_deck.py DECK [--np N] [--grid PXxPYxPZ] [--var NAME VALUE ...] [--expect REGEX ...]
               [--reject REGEX ...] [--expect-error REGEX] [--same-as-np M ...]
               [--same-as-grid M PXxPYxPZ ...] [--rtol R] [--atol A] [--compare-deck DECK2]
+              [--expect-files GLOB N ...]
 
-Without --expect-error the run must succeed.  --same-as-np reruns the deck on M ranks and
+Without --expect-error the run must succeed.  --expect-files requires exactly N non-empty
+files matching GLOB in the run's working folder.  --same-as-np reruns the deck on M ranks and
 requires every thermo column to agree to the tolerance (|a - b| <= atol + rtol max(|a|, |b|);
 atol is 0 unless given); --compare-deck runs a second deck (same variables) and compares
 thermo the same way.  --reject fails the test if the output matches REGEX.
@@ -14,6 +16,7 @@ Processor grids: --grid and --same-as-grid M PXxPYxPZ pass -var px PX -var py PY
 and so on as its defaults).
 """
 import argparse
+import glob
 import os
 import re
 import subprocess
@@ -116,6 +119,7 @@ def main():
     ap.add_argument("--same-as-np", type=int, action="append", default=[])
     ap.add_argument("--same-as-grid", nargs=2, action="append", default=[])
     ap.add_argument("--reject", action="append", default=[])
+    ap.add_argument("--expect-files", nargs=2, action="append", default=[], metavar=("GLOB", "N"))
     ap.add_argument("--atol", type=float, default=0.0)
     ap.add_argument("--compare-deck")
     ap.add_argument("--rtol", type=float, default=1e-10)
@@ -139,6 +143,11 @@ def main():
         for pattern in args.reject:
             if re.search(pattern, out, re.MULTILINE):
                 failures.append(f"output has {pattern!r}")
+        for pattern, count in args.expect_files:
+            files = [f for f in glob.glob(os.path.join(work, pattern)) if os.path.getsize(f) > 0]
+            print(f"{len(files)} non-empty files {pattern}: {sorted(map(os.path.basename, files))}")
+            if len(files) != int(count):
+                failures.append(f"{len(files)} non-empty files {pattern}, expected {count}")
         base = thermo(out)
         what = f"{args.np} ranks" + (f" ({args.grid})" if args.grid else "")
         others = [(np, None) for np in args.same_as_np] + [(int(np), g) for np, g in args.same_as_grid]

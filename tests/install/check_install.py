@@ -1,0 +1,103 @@
+#!/usr/bin/env python3
+"""`cmake --install` and LAMMPS's loading of plugins at start-up from LAMMPS_PLUGIN_PATH.
+
+  check_install.py CMAKE BUILD_DIR DECK
+
+Installs BUILD_DIR into a fresh prefix, checks the layout (plugin, manual page, modulefile),
+takes the plugin folder from the installed modulefile, and runs DECK with its `plugin load`
+line removed under LAMMPS_PLUGIN_PATH=<that folder>, serially and on 2 ranks, with the
+LAMMPS executable itself ($GRANCOH_LMP, not tools/lmp: nothing puts the build folder on a
+search path).  Its thermo output must equal that of DECK run as it is through tools/lmp
+(the plugin of the build folder), and without LAMMPS_PLUGIN_PATH the stripped deck must fail
+for want of the pair style.
+"""
+import os
+import re
+import subprocess
+import sys
+
+TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(TOP, "tests", "decks"))
+from run_deck import compare, finish, run, scratch, thermo  # noqa: E402
+
+PLUGIN = "grancohesiveplugin.so"
+LAYOUT = ("lib/lammps/plugins/" + PLUGIN, "share/doc/grancohesive/pair_gran_hooke_cohesive.rst",
+          "share/doc/grancohesive/README.md", "share/doc/grancohesive/examples/shearcell/in.shearcell")
+
+
+def lammps(deck, np, env, workdir):
+    """The LAMMPS executable on DECK, with the environment env."""
+    cmd = [os.environ["GRANCOH_LMP"], "-in", deck, "-log", "log.lammps", "-echo", "screen"]
+    if np > 1:
+        cmd = ["mpirun", "--oversubscribe", "-np", str(np)] + cmd
+    proc = subprocess.run(cmd, cwd=workdir, env=env, stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True, timeout=600)
+    return proc.returncode, proc.stdout
+
+
+def main():
+    cmake, build, deck = sys.argv[1:4]
+    failures = []
+    with scratch() as work:
+        prefix = os.path.join(work, "prefix")
+        proc = subprocess.run([cmake, "--install", build, "--prefix", prefix],
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        print(proc.stdout)
+        if proc.returncode != 0:
+            return finish([f"cmake --install failed (exit {proc.returncode})"])
+        for path in LAYOUT:
+            if not os.path.isfile(os.path.join(prefix, path)):
+                failures.append(f"not installed: <prefix>/{path}")
+        modules = os.path.join(prefix, "share", "modulefiles", "grancohesive")
+        found = sorted(os.listdir(modules)) if os.path.isdir(modules) else []
+        if len(found) != 1:
+            return finish(failures + [f"expected one modulefile in {modules}, found {found}"])
+        text = open(os.path.join(modules, found[0])).read()
+        print(f"modulefile {found[0]}:\n{text}")
+        m = re.search(r'^prepend-path\s+LAMMPS_PLUGIN_PATH\s+"?([^"\n]+)"?\s*$', text, re.M)
+        if not m:
+            return finish(failures + ["the modulefile does not prepend LAMMPS_PLUGIN_PATH"])
+        plugin_dir = m.group(1)
+        if os.path.realpath(plugin_dir) != os.path.realpath(os.path.join(prefix, "lib/lammps/plugins")):
+            failures.append(f"the modulefile's LAMMPS_PLUGIN_PATH {plugin_dir} is not the installed folder")
+
+        lines = open(deck).read().splitlines(keepends=True)
+        kept = [l for l in lines if not re.match(r"\s*plugin\s+load\b", l)]
+        if len(lines) - len(kept) != 1:
+            return finish(failures + [f"{deck} has {len(lines) - len(kept)} plugin load lines, not one"])
+        stripped = os.path.join(work, "no_plugin_load.in")
+        open(stripped, "w").write("".join(kept))
+
+        # no search path leads to the build folder
+        env = {k: v for k, v in os.environ.items() if k not in ("LAMMPS_PLUGIN_PATH", "LD_LIBRARY_PATH")}
+        with scratch() as run_dir:
+            rc, out = lammps(stripped, 1, env, run_dir)
+        print("--- without LAMMPS_PLUGIN_PATH:\n" + out[-1500:])
+        if rc == 0 or "Unrecognized pair style 'gran/hooke/cohesive'" not in out:
+            failures.append("without LAMMPS_PLUGIN_PATH the deck did not fail for want of the pair style")
+
+        with scratch() as run_dir:
+            rc, out = run(deck, 1, [], run_dir)
+        reference = thermo(out)
+        if rc != 0 or not reference:
+            return finish(failures + [f"{deck} through tools/lmp failed (exit {rc}):\n{out[-2000:]}"])
+        env["LAMMPS_PLUGIN_PATH"] = plugin_dir
+        for np in (1, 2):
+            with scratch() as run_dir:
+                rc, out = lammps(stripped, np, env, run_dir)
+            print(f"--- LAMMPS_PLUGIN_PATH={plugin_dir}, {np} rank(s):\n" + out[-1500:])
+            if rc != 0 or "Total wall time" not in out:
+                failures.append(f"on {np} rank(s) under LAMMPS_PLUGIN_PATH the deck failed (exit {rc})")
+                continue
+            if f"Loaded 1 plugins from {plugin_dir}" not in out:
+                failures.append(f"on {np} rank(s) LAMMPS did not report loading 1 plugin from {plugin_dir}")
+            # serially the same binary code on the same input: bit for bit
+            msg = compare(thermo(out), reference, 0.0 if np == 1 else 1e-10,
+                          f"installed plugin on {np} rank(s) against the build's, serial")
+            if msg:
+                failures.append(msg)
+    return finish(failures)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
