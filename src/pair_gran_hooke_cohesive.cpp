@@ -644,9 +644,10 @@ void PairGranHookeCohesive::compute(int eflag, int vflag)
 
   // check points, the same step on every rank: a new neighbor list, an energy step, the
   // run's last step; there what any rank found is written by rank 0
-  const bool rebuilt = neighbor->ago == 0;
-  if (rebuilt) check_radii();
-  if (rebuilt || eflag_global || update->ntimestep == update->laststep) report_pending(eflag_global);
+  if (neighbor->ago == 0 || eflag_global || update->ntimestep == update->laststep) {
+    check_radii();
+    report_pending(eflag_global);
+  }
 }
 
 /* ----------------------------------------------------------------------

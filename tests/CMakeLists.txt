@@ -98,6 +98,8 @@ endfunction()
 add_lammps_gtest(test_two_body)
 add_lammps_gtest(test_balance)
 add_lammps_gtest(test_style)
+add_lammps_gtest(test_workflows)
+add_lammps_gtest(test_special_bonds NEEDS MOLECULE)
 
 # deck-level tests: tools/lmp runs a deck, run_deck.py checks what it printed
 #   add_deck_test(<name> [NEEDS <package>]... <run_deck.py arguments>)
@@ -117,7 +119,7 @@ add_deck_test(deck_hex2d_serial_mpi ${decks}/hex2d_all_terms.in
   --expect "Loaded|gran/hooke/cohesive" --same-as-np 2 --same-as-np 4 --rtol 1e-9)
 
 # each area of the project registers its own tests in a file of its own
-foreach(area scene crosscheck stability bench install python)
+foreach(area scene crosscheck stability bench install python peer)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake OPTIONAL)
 endforeach()
 
@@ -126,6 +128,11 @@ add_deck_test(deck_warns_large_timestep ${decks}/two_discs.in --var dt 5e-4
   --expect "WARNING: Pair gran/hooke/cohesive: timestep 0.0005 is 0.252 of the shortest contact period 0.001987")
 add_deck_test(deck_warns_deep_overlap ${decks}/two_discs.in --var dist 0.9
   --expect "WARNING: Pair gran/hooke/cohesive: overlap 1.1 of atoms 1 and 2 exceeds overlap/warn 0.25")
+# what rank 1 finds, rank 0 writes to log.lammps (-screen none, as on a cluster)
+add_deck_test(deck_rank1_warning_in_log ${decks}/rank1_messages.in --np 2 --log-only
+  --expect "WARNING: Pair gran/hooke/cohesive: overlap 0.9 of atoms 2 and 3 exceeds overlap/warn 0.25")
+add_deck_test(deck_rank1_error_in_log ${decks}/rank1_messages.in --np 2 --log-only --var coincide 1
+  --expect-error "ERROR: Pair gran/hooke/cohesive: atoms 2 and 3 coincide at step 0")
 add_deck_test(deck_paper_settings_are_quiet ${decks}/two_discs.in
   --expect "^Loop time" --expect "(?s)^((?!WARNING: Pair gran).)*$")
 

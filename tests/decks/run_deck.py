@@ -4,13 +4,14 @@
   run_deck.py DECK [--np N] [--grid PXxPYxPZ] [--var NAME VALUE ...] [--expect REGEX ...]
               [--reject REGEX ...] [--expect-error REGEX] [--same-as-np M ...]
               [--same-as-grid M PXxPYxPZ ...] [--rtol R] [--atol A] [--compare-deck DECK2]
-              [--expect-files GLOB N ...]
+              [--expect-files GLOB N ...] [--log-only]
 
 Without --expect-error the run must succeed.  --expect-files requires exactly N non-empty
 files matching GLOB in the run's working folder.  --same-as-np reruns the deck on M ranks and
 requires every thermo column to agree to the tolerance (|a - b| <= atol + rtol max(|a|, |b|);
 atol is 0 unless given); --compare-deck runs a second deck (same variables) and compares
-thermo the same way.  --reject fails the test if the output matches REGEX.
+thermo the same way.  --reject fails the test if the output matches REGEX.  --log-only runs
+with `-screen none`, as on a cluster, and checks log.lammps (what rank 0 wrote) instead.
 Processor grids: --grid and --same-as-grid M PXxPYxPZ pass -var px PX -var py PY -var pz PZ
 (on M ranks), for a deck that says `processors ${px} ${py} ${pz}` (with `variable px index *`
 and so on as its defaults).
@@ -37,14 +38,19 @@ def scratch():
     return tempfile.TemporaryDirectory(prefix="grancoh-", dir=root)
 
 
-def run(deck, np, variables, workdir):
-    cmd = [LMP, "-in", os.path.abspath(deck), "-log", "log.lammps", "-echo", "screen"]
+def run(deck, np, variables, workdir, log_only=False):
+    cmd = [LMP, "-in", os.path.abspath(deck), "-log", "log.lammps", "-echo",
+           "log" if log_only else "screen"] + (["-screen", "none"] if log_only else [])
     for name, value in variables:
         cmd += ["-var", name, value]
     if np > 1:
         cmd = ["mpirun", "--oversubscribe", "-np", str(np)] + cmd
     proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                           text=True, timeout=1200)
+    if log_only:
+        log = os.path.join(workdir, "log.lammps")
+        with open(log) if os.path.exists(log) else open(os.devnull) as f:
+            return proc.returncode, f.read()
     return proc.returncode, proc.stdout
 
 
@@ -119,6 +125,7 @@ def main():
     ap.add_argument("--same-as-np", type=int, action="append", default=[])
     ap.add_argument("--same-as-grid", nargs=2, action="append", default=[])
     ap.add_argument("--reject", action="append", default=[])
+    ap.add_argument("--log-only", action="store_true")
     ap.add_argument("--expect-files", nargs=2, action="append", default=[], metavar=("GLOB", "N"))
     ap.add_argument("--atol", type=float, default=0.0)
     ap.add_argument("--compare-deck")
@@ -128,7 +135,7 @@ def main():
     failures = []
     with scratch() as work:
         base_vars = args.var + (grid_vars(args.grid) if args.grid else [])
-        rc, out = run(args.deck, args.np, base_vars, work)
+        rc, out = run(args.deck, args.np, base_vars, work, args.log_only)
         print(out[-4000:])
         if args.expect_error:
             if rc == 0:
