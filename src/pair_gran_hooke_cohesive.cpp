@@ -1,41 +1,36 @@
 /* ----------------------------------------------------------------------
-   gran/hooke/cohesive: Hookean spring with a normal dashpot that reaches
-   `range` beyond contact (the attraction) and a viscous shear friction
-   capped by Coulomb's mu |F_n| (Matthey and Hansen 1998).  No contact
-   history.  Force law: doc/pair_gran_hooke_cohesive.rst.
+   gran/hooke/cohesive plugin for LAMMPS: Hookean spring with a normal
+   dashpot that reaches `range` beyond contact (the attraction) and a
+   viscous shear friction capped by Coulomb's mu |F_n| (Matthey and Hansen
+   1998).  No contact history.  Force law: doc/pair_gran_hooke_cohesive.rst.
+
+   This software is distributed under the GNU General Public License,
+   version 2 (see LICENSE).
 ------------------------------------------------------------------------- */
 
 #include "pair_gran_hooke_cohesive.h"
-#include "pair_gran_hooke_cohesive_packed.h"
+#include "pair_gran_hooke_cohesive_kernel.h"
 
 #include "atom.h"
 #include "comm.h"
-#include "fix.h"
-#include "modify.h"
 #include "domain.h"
 #include "error.h"
+#include "fix.h"
 #include "force.h"
+#include "math_const.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "math_const.h"
 #include "update.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
 
 using namespace LAMMPS_NS;
 using MathConst::MY_PI;
-#if GRANCOH_PACKED
-using GranCohesive::have_avx;
-using GranCohesive::packed_avx;
-using GranCohesive::packed_sse2;
-#endif
-
-using GranCohesive::Vec3;
 
 namespace {
 // the five pair_coeff keywords, in the order restart files and data files store them
@@ -46,93 +41,6 @@ constexpr double BIG = 1.0e300;
 
 // dt above this fraction of the shortest contact period 2 pi sqrt(m_eff / kn) draws a warning
 constexpr double DT_WARN = 0.1;
-
-// pairs closer than this fraction of R_i + R_j have no defined normal
-constexpr double COINCIDENT = 1.0e-10;
-
-/* force of one active pair on atom i; shared by the kernel and single()
-   fn: normal force (positive pushes i away from j), ft: shear force,
-   pdash/pfric: power dissipated by the dashpot and by the shear friction
-   PLANAR: 2D, where LAMMPS keeps z, v_z, w_x, w_y at zero (fix enforce2d):
-   n[2], dv[2], wsum[0], wsum[1] are not read and ft[2] is zero; the terms
-   left out are exact zeros, so the result is the 3D one bit for bit */
-template <int DASHPOT, int FRICTION, int PLANAR> struct Contact {
-  double fn, ft[3], pdash, pfric;
-
-  inline Contact(const PairGranHookeCohesive::Param &p, const double n[3], double delta,
-                 const double dv[3], const double wsum[3])
-  {
-    fn = -p.kn * delta;
-    double vn = 0.0;
-    if (DASHPOT || FRICTION) {
-      vn = dv[0] * n[0] + dv[1] * n[1];
-      if (!PLANAR) vn += dv[2] * n[2];
-    }
-    pdash = pfric = 0.0;
-    if (DASHPOT) {
-      fn -= p.gamman * vn;
-      pdash = p.gamman * vn * vn;
-    }
-    ft[0] = ft[1] = ft[2] = 0.0;
-    if (FRICTION) {
-      // sliding velocity at the contact point: dv - vn n - (R_i w_i + R_j w_j) x n
-      double vt0, vt1, vt2 = 0.0, vtsq;
-      if (PLANAR) {
-        vt0 = dv[0] - vn * n[0] + wsum[2] * n[1];
-        vt1 = dv[1] - vn * n[1] - wsum[2] * n[0];
-        vtsq = vt0 * vt0 + vt1 * vt1;
-      } else {
-        vt0 = dv[0] - vn * n[0] - (wsum[1] * n[2] - wsum[2] * n[1]);
-        vt1 = dv[1] - vn * n[1] - (wsum[2] * n[0] - wsum[0] * n[2]);
-        vt2 = dv[2] - vn * n[2] - (wsum[0] * n[1] - wsum[1] * n[0]);
-        vtsq = vt0 * vt0 + vt1 * vt1 + vt2 * vt2;
-      }
-      if (vtsq > 0.0) {
-        const double vt = sqrt(vtsq);
-        // the smaller of the two, as fmin() gives it for numbers: inline, where a call to
-        // libm's fmin would make the compiler spill every live register around it
-        const double fvisc = p.gammas * vt, fcoul = p.mu * fabs(fn);
-        const double fmag = fcoul < fvisc ? fcoul : fvisc;
-        const double scale = -fmag / vt;
-        ft[0] = scale * vt0;
-        ft[1] = scale * vt1;
-        if (!PLANAR) ft[2] = scale * vt2;
-        pfric = fmag * vt;
-      }
-    }
-  }
-};
-
-// the separation of atom i (at xi, yi, zi) from atom j and whether j is closer than reach;
-// in 2D (PLANAR) z is left out
-template <int PLANAR>
-inline bool within(double xi, double yi, double zi, const Vec3 &xj, double reach, double &delx,
-                   double &dely, double &delz, double &rsq)
-{
-  delx = xi - xj.x;
-  dely = yi - xj.y;
-  delz = PLANAR ? 0.0 : zi - xj.z;
-  rsq = delx * delx + dely * dely;
-  if (!PLANAR) rsq += delz * delz;
-  return rsq < reach * reach;
-}
-
-// adds what the pairs of atom i's row summed up to atom i (in 2D no z force, no x, y torque)
-template <int FRICTION, int PLANAR>
-inline void add_row_sums(Vec3 &f, Vec3 *torque, double fx, double fy, double fz, double tx,
-                         double ty, double tz)
-{
-  f.x += fx;
-  f.y += fy;
-  if (!PLANAR) f.z += fz;
-  if (FRICTION) {
-    if (!PLANAR) {
-      torque->x += tx;
-      torque->y += ty;
-    }
-    torque->z += tz;
-  }
-}
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -577,22 +485,6 @@ void PairGranHookeCohesive::check_timestep()
                      r.time, r.i, r.j, r.gamma == coeffs[GAMMAN] ? "dashpot" : "shear friction");
 }
 
-/* ---------------------------------------------------------------------- */
-
-template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR>
-void PairGranHookeCohesive::set_kernels()
-{
-  using P = PairGranHookeCohesive;
-  kernel[0] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 0, 0>;
-  kernel[1] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 1, 0>;
-  kernel[2] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 0, 0>;
-  kernel[3] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 1, 0>;
-  kernel[4] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 0, 1>;
-  kernel[5] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 1, 1>;
-  kernel[6] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 0, 1>;
-  kernel[7] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 1, 1>;
-}
-
 // the kernel for the terms in use and the dimension (2D: the planar kernel)
 void PairGranHookeCohesive::select_kernels()
 {
@@ -611,25 +503,12 @@ void PairGranHookeCohesive::select_kernels()
           p.gammas == q.gammas && p.mu == q.mu;
     }
   if (!same) uniform = -1;
-
-  if (domain->dimension == 2)
-    select_kernels_for<1>();
-  else
-    select_kernels_for<0>();
+  fill_kernels<PlainSink>(kernel);
 }
 
-template <int PLANAR> void PairGranHookeCohesive::select_kernels_for()
+int PairGranHookeCohesive::kernel_index() const
 {
-  switch (dashpot_on * 4 + attract_on * 2 + friction_on) {
-    case 0: set_kernels<0, 0, 0, PLANAR>(); break;
-    case 1: set_kernels<0, 0, 1, PLANAR>(); break;
-    case 2: set_kernels<0, 1, 0, PLANAR>(); break;
-    case 3: set_kernels<0, 1, 1, PLANAR>(); break;
-    case 4: set_kernels<1, 0, 0, PLANAR>(); break;
-    case 5: set_kernels<1, 0, 1, PLANAR>(); break;
-    case 6: set_kernels<1, 1, 0, PLANAR>(); break;
-    default: set_kernels<1, 1, 1, PLANAR>(); break;
-  }
+  return (special_on ? 4 : 0) + (evflag ? 2 : 0) + (force->newton_pair ? 1 : 0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -638,270 +517,27 @@ void PairGranHookeCohesive::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (terms_stale) update_terms();
-  const int index = (special_on ? 4 : 0) + (evflag ? 2 : 0) + (force->newton_pair ? 1 : 0);
-  (this->*kernel[index])();
+  for (int k = 0; k < NSTATS; k++) pvector[k] = 0.0;
+  const Rows rows{0, list->inum, (GranCohesive::Vec3 *) atom->f[0],
+                  friction_on ? (GranCohesive::Vec3 *) atom->torque[0] : nullptr, batch, pvector};
+  PlainSink sink{*this};
+  (this->*kernel[kernel_index()])(rows, sink);
   if (vflag_fdotr) virial_fdotr_compute();
+  check_point();
+}
 
-  // check points, the same step on every rank: a new neighbor list, an energy step, the
-  // run's last step; there what any rank found is written by rank 0
+/* ----------------------------------------------------------------------
+   check points, the same step on every rank: a new neighbor list, an energy
+   step, the run's last step; there what any rank found is written by rank 0
+------------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::check_point()
+{
   if (neighbor->ago == 0 || eflag_global || update->ntimestep == update->laststep) {
     check_radii();
     report_pending(eflag_global);
   }
 }
-
-/* ----------------------------------------------------------------------
-   the force kernel; terms that are off compile away with their memory traffic
-   PLANAR (dimension 2): x, y forces and the z torque only; LAMMPS keeps z,
-   v_z, w_x, w_y at zero in 2D (fix enforce2d), so this is the 3D kernel
-   with its exact zeros left out: the same numbers, bit for bit
-   SPECIAL: special bonds scale a pair by its special_lj factor (0: no contact)
-------------------------------------------------------------------------- */
-
-template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, int EVFLAG, int NEWTON_PAIR,
-          int SPECIAL>
-void PairGranHookeCohesive::eval()
-{
-  constexpr int VEL = DASHPOT || FRICTION;
-  const auto *_noalias const x = (Vec3 *) atom->x[0];
-  const auto *_noalias const v = VEL ? (Vec3 *) atom->v[0] : nullptr;
-  const auto *_noalias const omega = FRICTION ? (Vec3 *) atom->omega[0] : nullptr;
-  auto *_noalias const f = (Vec3 *) atom->f[0];
-  auto *_noalias const torque = FRICTION ? (Vec3 *) atom->torque[0] : nullptr;
-  const double *_noalias const radius = atom->radius;
-  const int *_noalias const type = atom->type;
-  const int nlocal = atom->nlocal;
-  const int np1 = atom->ntypes + 1;
-  const double warn = overlap_warn;
-
-  const int inum = list->inum;
-  const int *_noalias const ilist = list->ilist;
-  const int *_noalias const numneigh = list->numneigh;
-  int **const firstneigh = list->firstneigh;
-
-  const double *const special_lj = force->special_lj;
-  const bool stats = EVFLAG && eflag_global;
-  double tally[NSTATS] = {0.0, 0.0, 0.0, 0.0, 0.0};
-
-#if GRANCOH_PACKED
-  // steps without energy or virial, with friction: the packed kernel; the scalar loop below
-  // does the rest.  Without friction (one sqrt and one division per pair) collecting the pairs
-  // costs more than the lanes save: 10 % more instructions in 2D and 3D, no faster in time
-  if (!EVFLAG && FRICTION && !SPECIAL) {
-    // room for a full batch plus the longest possible row: the arrays stay put during the step
-    PairBatch &b = *batch;
-    b.reserve(PairBatch::SIZE + neighbor->oneatom + 1);
-    double *_noalias const bdelx = b.delx, *_noalias const bdely = b.dely,
-                           *_noalias const bdelz = b.delz, *_noalias const brsq = b.rsq,
-                           *_noalias const bradi = b.radi, *_noalias const bradj = b.radj;
-    int *_noalias const bi = b.i, *_noalias const bj = b.j, *_noalias const browend = b.rowend;
-    const Param **_noalias const bp = b.p;
-    const double coincident2 = COINCIDENT * COINCIDENT;
-    const bool avx = have_avx();
-    const Param *const uni = uniform >= 0 ? params + uniform : nullptr;    // see pick_kernels()
-    int n = 0, nrows = 0;
-
-    // forces of the pairs in the batch, a lane each, then their sums row by row, in list order
-    auto flush = [&](int npairs, int nrow) {
-      bool check;
-      if (avx)
-        check = uni ? packed_avx<DASHPOT, FRICTION, PLANAR, 1>(b, b.pad(npairs, 4), uni, v, omega, coincident2, warn)
-                    : packed_avx<DASHPOT, FRICTION, PLANAR, 0>(b, b.pad(npairs, 4), uni, v, omega, coincident2, warn);
-      else
-        check = uni ? packed_sse2<DASHPOT, FRICTION, PLANAR, 1>(b, b.pad(npairs, 2), uni, v, omega, coincident2, warn)
-                    : packed_sse2<DASHPOT, FRICTION, PLANAR, 0>(b, b.pad(npairs, 2), uni, v, omega, coincident2, warn);
-      const double *_noalias const fx = b.fx, *_noalias const fy = b.fy, *_noalias const fz = b.fz;
-      const double *_noalias const tix = b.tix, *_noalias const tiy = b.tiy,
-                                  *_noalias const tiz = b.tiz;
-      const double *_noalias const tjx = b.tjx, *_noalias const tjy = b.tjy,
-                                  *_noalias const tjz = b.tjz;
-      int k = 0;
-      for (int row = 0; row < nrow; row++) {
-        const int i = bi[k];
-        double fxi = 0.0, fyi = 0.0, fzi = 0.0, txi = 0.0, tyi = 0.0, tzi = 0.0;
-        for (; k < browend[row]; k++) {
-          const int j = bj[k];
-          if (check) {
-            const double radsum = bradi[k] + bradj[k];
-            if (brsq[k] <= coincident2 * radsum * radsum) {
-              record_coincident(i, j);    // no normal: the pair is left out
-              continue;
-            }
-            if (b.delta[k] < -warn * radsum) record_overlap(i, j, b.delta[k], radsum);
-          }
-          fxi += fx[k];
-          fyi += fy[k];
-          if (!PLANAR) fzi += fz[k];
-          const bool jown = NEWTON_PAIR || j < nlocal;
-          if (jown) {
-            f[j].x -= fx[k];
-            f[j].y -= fy[k];
-            if (!PLANAR) f[j].z -= fz[k];
-          }
-          if (FRICTION) {
-            tzi -= tiz[k];
-            if (jown) torque[j].z -= tjz[k];
-            if (!PLANAR) {
-              txi -= tix[k];
-              tyi -= tiy[k];
-              if (jown) {
-                torque[j].x -= tjx[k];
-                torque[j].y -= tjy[k];
-              }
-            }
-          }
-        }
-        add_row_sums<FRICTION, PLANAR>(f[i], torque ? &torque[i] : nullptr, fxi, fyi, fzi, txi, tyi, tzi);
-      }
-    };
-
-    for (int ii = 0; ii < inum; ii++) {
-      const int i = ilist[ii];
-      const double xi = x[i].x, yi = x[i].y, zi = PLANAR ? 0.0 : x[i].z;
-      const double radi = radius[i];
-      const Param *_noalias const prow = params + type[i] * np1;
-      const int *_noalias const jlist = firstneigh[i];
-      const int jnum = numneigh[i];
-
-      // the pairs within reach, in list order
-      const int first = n;
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const double radj = radius[j];
-        double reach = radi + radj;
-        if (ATTRACT) reach += uni ? uni->range : prow[type[j]].range;
-        double delx, dely, delz, rsq;
-        if (!within<PLANAR>(xi, yi, zi, x[j], reach, delx, dely, delz, rsq)) continue;
-        if (!uni) bp[n] = prow + type[j];
-        bdelx[n] = delx;
-        bdely[n] = dely;
-        if (!PLANAR) bdelz[n] = delz;
-        brsq[n] = rsq;
-        bradi[n] = radi;
-        bradj[n] = radj;
-        bi[n] = i;
-        bj[n] = j;
-        n++;
-      }
-      if (n > first) browend[nrows++] = n;
-      if (n >= PairBatch::SIZE) {
-        flush(n, nrows);
-        n = nrows = 0;
-      }
-    }
-    if (n) flush(n, nrows);
-    return;
-  }
-#endif
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const double xi = x[i].x, yi = x[i].y, zi = PLANAR ? 0.0 : x[i].z;
-    const double radi = radius[i];
-    const Param *_noalias const prow = params + type[i] * np1;
-    const int *_noalias const jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0, txi = 0.0, tyi = 0.0, tzi = 0.0;
-
-    for (int jj = 0; jj < jnum; jj++) {
-      double factor = 1.0;
-      if (SPECIAL) {
-        factor = special_lj[sbmask(jlist[jj])];
-        if (factor == 0.0) continue;
-      }
-      const int j = jlist[jj] & NEIGHMASK;
-      const double radj = radius[j];
-      const double radsum = radi + radj;
-      const Param &p = prow[type[j]];
-      const double reach = ATTRACT ? radsum + p.range : radsum;
-      double delx, dely, delz, rsq;
-      if (!within<PLANAR>(xi, yi, zi, x[j], reach, delx, dely, delz, rsq)) continue;
-
-      if (rsq <= COINCIDENT * COINCIDENT * radsum * radsum) {
-        record_coincident(i, j);    // no normal: the pair is left out
-        continue;
-      }
-      const double r = sqrt(rsq);
-      const double rinv = 1.0 / r;
-      const double n[3] = {delx * rinv, dely * rinv, PLANAR ? 0.0 : delz * rinv};
-      const double delta = r - radsum;
-      if (delta < -warn * radsum) record_overlap(i, j, delta, radsum);
-
-      double dv[3] = {0.0, 0.0, 0.0}, wsum[3] = {0.0, 0.0, 0.0};
-      if (VEL) {
-        dv[0] = v[i].x - v[j].x;
-        dv[1] = v[i].y - v[j].y;
-        if (!PLANAR) dv[2] = v[i].z - v[j].z;
-      }
-      if (FRICTION) {
-        if (!PLANAR) {
-          wsum[0] = radi * omega[i].x + radj * omega[j].x;
-          wsum[1] = radi * omega[i].y + radj * omega[j].y;
-        }
-        wsum[2] = radi * omega[i].z + radj * omega[j].z;
-      }
-      const Contact<DASHPOT, FRICTION, PLANAR> c(p, n, delta, dv, wsum);
-
-      double fx = c.fn * n[0] + c.ft[0];
-      double fy = c.fn * n[1] + c.ft[1];
-      double fz = PLANAR ? 0.0 : c.fn * n[2] + c.ft[2];
-      if (SPECIAL) {
-        fx *= factor;
-        fy *= factor;
-        fz *= factor;
-      }
-      fxi += fx;
-      fyi += fy;
-      if (!PLANAR) fzi += fz;
-      const bool jown = NEWTON_PAIR || j < nlocal;
-      if (jown) {
-        f[j].x -= fx;
-        f[j].y -= fy;
-        if (!PLANAR) f[j].z -= fz;
-      }
-
-      if (FRICTION) {
-        // torque on i: -(R_i + delta/2) n x F_t; on j: -(R_j + delta/2) n x F_t
-        const double cz = factor * (n[0] * c.ft[1] - n[1] * c.ft[0]);
-        const double li = radi + 0.5 * delta;
-        const double lj = radj + 0.5 * delta;
-        tzi -= li * cz;
-        if (jown) torque[j].z -= lj * cz;
-        if (!PLANAR) {
-          const double cx = factor * (n[1] * c.ft[2] - n[2] * c.ft[1]);
-          const double cy = factor * (n[2] * c.ft[0] - n[0] * c.ft[2]);
-          txi -= li * cx;
-          tyi -= li * cy;
-          if (jown) {
-            torque[j].x -= lj * cx;
-            torque[j].y -= lj * cy;
-          }
-        }
-      }
-
-      if (EVFLAG) {
-        const double evdwl =
-            eflag_either ? factor * 0.5 * p.kn * (delta * delta - p.range * p.range) : 0.0;
-        ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
-        if (stats) {
-          const double w = jown ? 1.0 : 0.5;    // a pair shared with another rank counts half
-          tally[NPAIRS] += w;
-          if (delta > 0.0) tally[NATTRACT] += w;
-          tally[MAXOVERLAP] = fmax(tally[MAXOVERLAP], -delta);
-          tally[PDASHPOT] += w * factor * c.pdash;
-          tally[PFRICTION] += w * factor * c.pfric;
-        }
-      }
-    }
-
-    add_row_sums<FRICTION, PLANAR>(f[i], torque ? &torque[i] : nullptr, fxi, fyi, fzi, txi, tyi, tzi);
-  }
-
-  if (stats)
-    for (int k = 0; k < NSTATS; k++) pvector[k] = tally[k];    // report_pending() reduces the max
-}
-
-/* ---------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
    what the force loop finds is kept on the rank that found it (the first of
@@ -911,22 +547,32 @@ void PairGranHookeCohesive::eval()
 
 void PairGranHookeCohesive::record_overlap(int i, int j, double gap, double radsum)
 {
-  if (overlap_warned || !pending_warning.empty()) return;
-  const double *xi = atom->x[i];
-  pending_warning = fmt::format(
-      "Pair gran/hooke/cohesive: overlap {:.6g} of atoms {} and {} exceeds overlap/warn {} of "
-      "R_i + R_j = {:.6g} at step {} near ({:.6g} {:.6g} {:.6g}); the load is more than the "
-      "springs carry or dt is too large",
-      -gap, atom->tag[i], atom->tag[j], overlap_warn, radsum, update->ntimestep, xi[0], xi[1], xi[2]);
+  // threads of the /omp variant may find one at the same time: one at a time here (rare)
+#if defined(_OPENMP)
+#pragma omp critical(grancoh_record)
+#endif
+  if (!overlap_warned && pending_warning.empty()) {
+    const double *xi = atom->x[i];
+    pending_warning = fmt::format(
+        "Pair gran/hooke/cohesive: overlap {:.6g} of atoms {} and {} exceeds overlap/warn {} of "
+        "R_i + R_j = {:.6g} at step {} near ({:.6g} {:.6g} {:.6g}); the load is more than the "
+        "springs carry or dt is too large",
+        -gap, atom->tag[i], atom->tag[j], overlap_warn, radsum, update->ntimestep, xi[0], xi[1],
+        xi[2]);
+  }
 }
 
 void PairGranHookeCohesive::record_coincident(int i, int j)
 {
-  if (!pending_error.empty()) return;
-  const double *xi = atom->x[i];
-  pending_error = fmt::format("Pair gran/hooke/cohesive: atoms {} and {} coincide at step {} "
-                              "(at {:.8g} {:.8g} {:.8g}): their normal is undefined",
-                              atom->tag[i], atom->tag[j], update->ntimestep, xi[0], xi[1], xi[2]);
+#if defined(_OPENMP)
+#pragma omp critical(grancoh_record)
+#endif
+  if (pending_error.empty()) {
+    const double *xi = atom->x[i];
+    pending_error = fmt::format("Pair gran/hooke/cohesive: atoms {} and {} coincide at step {} "
+                                "(at {:.8g} {:.8g} {:.8g}): their normal is undefined",
+                                atom->tag[i], atom->tag[j], update->ntimestep, xi[0], xi[1], xi[2]);
+  }
 }
 
 // atoms grown (fix adapt diameter) beyond what the cutoff was sized for would lose pairs
@@ -996,27 +642,31 @@ double PairGranHookeCohesive::single(int i, int j, int itype, int jtype, double 
   const double radsum = radi + radj;
   const double reach = radsum + p.range;
   if (rsq >= reach * reach) return 0.0;
-  if (rsq <= COINCIDENT * COINCIDENT * radsum * radsum) {
+  if (rsq <= GranCohesive::COINCIDENT * GranCohesive::COINCIDENT * radsum * radsum) {
     record_coincident(i, j);
     return 0.0;
   }
 
-  const double r = sqrt(rsq);
+  using namespace GranCohesive;
   const double *xi = atom->x[i], *xj = atom->x[j];
-  const double n[3] = {(xi[0] - xj[0]) / r, (xi[1] - xj[1]) / r, (xi[2] - xj[2]) / r};
-  const double gap = r - radsum;
-  double dv[3] = {0.0, 0.0, 0.0}, wsum[3] = {0.0, 0.0, 0.0};
-  if (dashpot_on || friction_on)
-    for (int k = 0; k < 3; k++) dv[k] = atom->v[i][k] - atom->v[j][k];
+  const S del[3] = {{xi[0] - xj[0]}, {xi[1] - xj[1]}, {xi[2] - xj[2]}}, ri{radi}, rj{radj};
+  S dv[3], w[3];
+  const auto *v = (const Vec3 *) (atom->v ? atom->v[0] : nullptr);
+  const auto *omega = (const Vec3 *) (atom->omega ? atom->omega[0] : nullptr);
   if (friction_on)
-    for (int k = 0; k < 3; k++) wsum[k] = radi * atom->omega[i][k] + radj * atom->omega[j][k];
-  const Contact<1, 1, 0> c(p, n, gap, dv, wsum);
+    motion<S, 1, 1, 0>(v, omega, &i, &j, ri, rj, dv, w);
+  else if (dashpot_on)
+    motion<S, 1, 0, 0>(v, nullptr, &i, &j, ri, rj, dv, w);
+  else
+    motion<S, 0, 0, 0>(nullptr, nullptr, &i, &j, ri, rj, dv, w);
+  const Contact<S, 1, 1, 0> c(del, {rsq}, ri, rj, {{p.kn}, {p.gamman}, {p.gammas}, {p.mu}}, dv, w);
+  const double gap = c.gap.m;
 
-  fforce = factor_lj * c.fn / r;
-  svector[0] = factor_lj * c.fn;
-  svector[1] = factor_lj * c.ft[0];
-  svector[2] = factor_lj * c.ft[1];
-  svector[3] = factor_lj * c.ft[2];
+  fforce = factor_lj * c.fn.m / std::sqrt(rsq);
+  svector[0] = factor_lj * c.fn.m;
+  svector[1] = factor_lj * c.ft[0].m;
+  svector[2] = factor_lj * c.ft[1].m;
+  svector[3] = factor_lj * c.ft[2].m;
   svector[4] = gap;
   return factor_lj * 0.5 * p.kn * (gap * gap - p.range * p.range);
 }
@@ -1104,5 +754,5 @@ double PairGranHookeCohesive::memory_usage()
 {
   const double np1 = atom->ntypes + 1;
   return Pair::memory_usage() + np1 * np1 * (7.0 * sizeof(double) + sizeof(int) + sizeof(Param)) +
-      np1 * (5.0 * sizeof(double) + sizeof(int));
+      np1 * (5.0 * sizeof(double) + sizeof(int)) + batch->bytes();
 }

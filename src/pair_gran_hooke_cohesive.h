@@ -1,12 +1,16 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   gran/hooke/cohesive: the cohesive granular friction model of
-   Matthey and Hansen (1998) as a LAMMPS pair style, loaded as a plugin.
+   gran/hooke/cohesive plugin for LAMMPS: the cohesive granular friction
+   model of Matthey and Hansen (1998) as a pair style.
+
+   This software is distributed under the GNU General Public License,
+   version 2 (see LICENSE).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_GRAN_HOOKE_COHESIVE_H
 #define LMP_PAIR_GRAN_HOOKE_COHESIVE_H
 
 #include "pair.h"
+#include "pair_gran_hooke_cohesive_lanes.h"
 
 namespace LAMMPS_NS {
 
@@ -33,12 +37,12 @@ class PairGranHookeCohesive : public Pair {
   void *extract(const char *, int &) override;
   double memory_usage() override;
 
-  // coefficients of one type pair, packed for the force kernel
-  struct Param {
-    double kn, gamman, range, gammas, mu;
-  };
+  // coefficients of one type pair, packed for the force law
+  using Param = GranCohesive::Param;
 
-  struct PairBatch;    // pairs collected for the packed kernel (pair_gran_hooke_cohesive_packed.h)
+  // the force loop's parts (pair_gran_hooke_cohesive_kernel.h)
+  struct PairBatch;    // pairs collected for the packed lanes
+  struct Rows;         // one driver's share of the loop
 
   // the pair_coeff keywords, in the order of Param, restart files and data files
   enum Key { KN, GAMMAN, RANGE, GAMMAS, MU, NKEYS };
@@ -69,9 +73,10 @@ class PairGranHookeCohesive : public Pair {
   int dashpot_on, attract_on, friction_on;    // terms simulated in this run
   int special_on;             // special bonds may scale or exclude pairs
 
-  using Kernel = void (PairGranHookeCohesive::*)();
-  Kernel kernel[8];           // for the active terms; index special*4 + evflag*2 + newton
-  PairBatch *batch;           // reused from step to step
+  struct PlainSink;            // tallies energy and virial through Pair
+  template <class Sink> using Kernel = void (PairGranHookeCohesive::*)(const Rows &, Sink &);
+  Kernel<PlainSink> kernel[8];    // for the active terms; index: kernel_index()
+  PairBatch *batch;               // reused from step to step
   int uniform;                // index in params of the coefficients of every type pair, or -1
 
   void allocate();
@@ -80,18 +85,25 @@ class PairGranHookeCohesive : public Pair {
   void check_pair_modify();
   void update_terms();
   void check_timestep();
-  void select_kernels();
+  virtual void select_kernels();
+  int kernel_index() const;
   void update_growth();
   void check_radii();
+  void check_point();
   void report_pending(bool);
   void record_overlap(int, int, double, double);
   void record_coincident(int, int);
 
   template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, int EVFLAG, int NEWTON_PAIR,
-            int SPECIAL>
-  void eval();
-  template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR> void set_kernels();
-  template <int PLANAR> void select_kernels_for();
+            int SPECIAL, class Sink>
+  void eval(const Rows &, Sink &);
+  template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, int EVFLAG, int NEWTON_PAIR,
+            int SPECIAL, class Sink>
+  void scalar_rows(const Rows &, Sink &);
+  template <int DASHPOT, int ATTRACT, int PLANAR, int NEWTON_PAIR> void packed_rows(const Rows &);
+  template <class Sink> void fill_kernels(Kernel<Sink> *);
+  template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, class Sink>
+  void set_kernels(Kernel<Sink> *);
 };
 
 }    // namespace LAMMPS_NS

@@ -1,0 +1,471 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   gran/hooke/cohesive plugin for LAMMPS: the force loop, shared by the
+   plain style and its /omp variant.  Internal to their .cpp files.
+
+   A driver hands eval() a share of the neighbor list (Rows: all of it, or
+   one thread's) and a Sink that tallies energy and virial.  eval() scans
+   each row for the pairs within reach, computes their contacts with the one
+   force law (pair_gran_hooke_cohesive_law.h) one pair at a time (S) or
+   several per instruction (P2, P4), and scatters forces and torques.  Rows
+   are summed in list order whichever the lane type, so packed and scalar
+   results are the same bit for bit.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PAIR_GRAN_HOOKE_COHESIVE_KERNEL_H
+#define LMP_PAIR_GRAN_HOOKE_COHESIVE_KERNEL_H
+
+#include "pair_gran_hooke_cohesive.h"
+#include "pair_gran_hooke_cohesive_law.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "force.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+namespace GranCohesive {
+// pairs closer than this fraction of R_i + R_j have no defined normal
+constexpr double COINCIDENT = 1.0e-10;
+
+// the separation of atom i (at xi) from atom j and whether j is closer than reach (2D: no z)
+template <int PLANAR>
+inline bool within(const double xi[3], const Vec3 &xj, double reach, double del[3], double &rsq)
+{
+  del[0] = xi[0] - xj.x;
+  del[1] = xi[1] - xj.y;
+  del[2] = PLANAR ? 0.0 : xi[2] - xj.z;
+  rsq = del[0] * del[0] + del[1] * del[1];
+  if (!PLANAR) rsq += del[2] * del[2];
+  return rsq < reach * reach;
+}
+
+// what the pairs of atom i's row add up to, given to atom i once the row is done
+template <int FRICTION, int PLANAR> struct RowSums {
+  double f[3] = {0.0, 0.0, 0.0}, t[3] = {0.0, 0.0, 0.0};
+  void add(const double fij[3], const double ti[3])
+  {
+    f[0] += fij[0];
+    f[1] += fij[1];
+    if (!PLANAR) f[2] += fij[2];
+    if (FRICTION) {
+      if (!PLANAR) {
+        t[0] -= ti[0];
+        t[1] -= ti[1];
+      }
+      t[2] -= ti[2];
+    }
+  }
+  void give(Vec3 &fi, Vec3 *ti) const
+  {
+    fi.x += f[0];
+    fi.y += f[1];
+    if (!PLANAR) fi.z += f[2];
+    if (FRICTION) {
+      if (!PLANAR) {
+        ti->x += t[0];
+        ti->y += t[1];
+      }
+      ti->z += t[2];
+    }
+  }
+};
+
+// what a pair does to atom j: the opposite force and its own torque
+template <int FRICTION, int PLANAR>
+inline void push_j(Vec3 &fj, Vec3 *tj, const double fij[3], const double tji[3])
+{
+  fj.x -= fij[0];
+  fj.y -= fij[1];
+  if (!PLANAR) fj.z -= fij[2];
+  if (FRICTION) {
+    if (!PLANAR) {
+      tj->x -= tji[0];
+      tj->y -= tji[1];
+    }
+    tj->z -= tji[2];
+  }
+}
+}    // namespace GranCohesive
+
+/* the active pairs of many rows i (structure of arrays, padded to a multiple of the lanes):
+   collected across rows so that every packed lane is used; rowend[] marks where
+   the pairs of each atom i end, so the sums can be done row by row in list order */
+struct PairGranHookeCohesive::PairBatch {
+  static constexpr int SIZE = 256;    // pairs per batch: its arrays about fill L1
+  static constexpr int NARRAYS = 16;
+  static constexpr int LANES = 4;    // the widest packed kernel
+  int cap = 0;
+  std::vector<double> store;
+  std::vector<int> istore, jstore, rowstore;
+  std::vector<const Param *> pstore;
+  double *delx, *dely, *delz, *rsq, *radi, *radj, *gap;    // inputs, and the gap
+  double *fx, *fy, *fz, *tix, *tiy, *tiz, *tjx, *tjy, *tjz;    // outputs
+  int *i, *j, *rowend;
+  const Param **p;
+
+  double bytes() const
+  {
+    return (double) store.size() * sizeof(double) +
+        (double) (istore.size() + jstore.size() + rowstore.size()) * sizeof(int) +
+        (double) pstore.size() * sizeof(const Param *);
+  }
+
+  // room for n pairs (and the spare lanes); drops what the batch held
+  void reserve(int n)
+  {
+    if (n <= cap) return;
+    cap = n + LANES + 16;
+    cap = (cap + 3) & ~3;
+    store.assign((size_t) NARRAYS * cap + 4, 0.0);
+    istore.assign(cap, 0);
+    jstore.assign(cap, 0);
+    rowstore.assign(cap, 0);
+    pstore.assign(cap, nullptr);
+    double *base = store.data();
+    while (reinterpret_cast<uintptr_t>(base) & 31) base++;    // 32-byte aligned arrays
+    double **const arrays[NARRAYS] = {&delx, &dely, &delz, &rsq, &radi, &radj, &gap, &fx,
+                                      &fy, &fz, &tix, &tiy, &tiz, &tjx, &tjy, &tjz};
+    for (int k = 0; k < NARRAYS; k++) *arrays[k] = base + (size_t) k * cap;
+    i = istore.data();
+    j = jstore.data();
+    rowend = rowstore.data();
+    p = pstore.data();
+  }
+
+  // the spare lanes up to a multiple of lanes repeat the last pair; returns the padded count
+  int pad(int n, int lanes)
+  {
+    const int padded = (n + lanes - 1) / lanes * lanes;
+    double *const in[] = {delx, dely, delz, rsq, radi, radj};
+    for (int k = n; k < padded; k++) {
+      for (double *a : in) a[k] = a[n - 1];
+      i[k] = i[n - 1];
+      j[k] = j[n - 1];
+      p[k] = p[n - 1];
+    }
+    return padded;
+  }
+};
+
+// one driver's share of the force loop: rows [from, to) of the neighbor list, forces and
+// torques into f and torque, the global vector's sums (energy steps) into stats
+struct PairGranHookeCohesive::Rows {
+  int from, to;
+  GranCohesive::Vec3 *f, *torque;
+  PairBatch *batch;
+  double *stats;
+};
+
+// the plain style: energy and virial through Pair's tallies
+struct PairGranHookeCohesive::PlainSink {
+  PairGranHookeCohesive &pair;
+  void tally(int i, int j, int nlocal, int newton, double evdwl, const double fij[3],
+             const double del[3])
+  {
+    pair.ev_tally_xyz(i, j, nlocal, newton, evdwl, 0.0, fij[0], fij[1], fij[2], del[0], del[1],
+                      del[2]);
+  }
+};
+
+namespace GranCohesive {
+#if GRANCOH_PACKED
+/* the contacts of the n pairs of a batch (n a multiple of the lanes of V), stored in its
+   output arrays; returns true if a pair needs the coincidence or overlap check.  UNIFORM:
+   every pair has the coefficients *uni (b.p is not read).  Always inlined, so that it takes
+   the instruction set of the function that calls it */
+template <class V, int DASHPOT, int FRICTION, int PLANAR, int UNIFORM>
+__attribute__((always_inline)) inline bool
+packed_lanes(PairGranHookeCohesive::PairBatch &b, int n, const Param *uni, const Vec3 *v,
+             const Vec3 *omega, double coincident2, double warn)
+{
+  const V negwarn = V::all(-warn), cf2 = V::all(coincident2), zero = V::zero();
+  V bad = zero;
+  for (int k = 0; k < n; k += V::LANES) {
+    const Param *const *const pk = b.p + k;
+    auto coeff = [&](double Param::*c) { return UNIFORM ? V::all(uni->*c) : V::gather(pk, c); };
+    const LaneCoeffs<V> c{coeff(&Param::kn), coeff(&Param::gamman), coeff(&Param::gammas),
+                          coeff(&Param::mu)};
+    const V rsq = V::load(b.rsq + k), ri = V::load(b.radi + k), rj = V::load(b.radj + k);
+    const V del[3] = {V::load(b.delx + k), V::load(b.dely + k), PLANAR ? zero : V::load(b.delz + k)};
+    V dv[3], w[3];
+    motion<V, DASHPOT, FRICTION, PLANAR>(v, omega, b.i + k, b.j + k, ri, rj, dv, w);
+    const Contact<V, DASHPOT, FRICTION, PLANAR> ct(del, rsq, ri, rj, c, dv, w);
+
+    const V radsum = ri + rj;
+    bad = bad | less_eq(rsq, cf2 * radsum * radsum) | less(ct.gap, negwarn * radsum);
+    store(b.gap + k, ct.gap);
+    store(b.fx + k, ct.f[0]);
+    store(b.fy + k, ct.f[1]);
+    if (!PLANAR) store(b.fz + k, ct.f[2]);
+    if (FRICTION) {
+      store(b.tiz + k, ct.ti[2]);
+      store(b.tjz + k, ct.tj[2]);
+      if (!PLANAR) {
+        store(b.tix + k, ct.ti[0]);
+        store(b.tiy + k, ct.ti[1]);
+        store(b.tjx + k, ct.tj[0]);
+        store(b.tjy + k, ct.tj[1]);
+      }
+    }
+  }
+  return any(bad);
+}
+
+template <int DASHPOT, int FRICTION, int PLANAR, int UNIFORM>
+bool packed_sse2(PairGranHookeCohesive::PairBatch &b, int n, const Param *uni, const Vec3 *v,
+                 const Vec3 *omega, double coincident2, double warn)
+{
+  return packed_lanes<P2, DASHPOT, FRICTION, PLANAR, UNIFORM>(b, n, uni, v, omega, coincident2,
+                                                              warn);
+}
+
+template <int DASHPOT, int FRICTION, int PLANAR, int UNIFORM>
+GRANCOH_AVX bool packed_avx(PairGranHookeCohesive::PairBatch &b, int n, const Param *uni,
+                            const Vec3 *v, const Vec3 *omega, double coincident2, double warn)
+{
+  return packed_lanes<P4, DASHPOT, FRICTION, PLANAR, UNIFORM>(b, n, uni, v, omega, coincident2,
+                                                              warn);
+}
+#endif
+}    // namespace GranCohesive
+
+/* ----------------------------------------------------------------------
+   the force loop; terms that are off compile away with their memory traffic.
+   Steps without energy or virial, with friction and without special bonds
+   take the packed lanes; the scalar loop does the rest.  Without friction
+   (one sqrt and one division per pair) collecting the pairs costs more than
+   the lanes save: 10 % more instructions in 2D and 3D, no faster in time
+------------------------------------------------------------------------- */
+
+template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, int EVFLAG, int NEWTON_PAIR,
+          int SPECIAL, class Sink>
+void PairGranHookeCohesive::eval(const Rows &rows, Sink &sink)
+{
+#if GRANCOH_PACKED
+  if (!EVFLAG && FRICTION && !SPECIAL) {
+    packed_rows<DASHPOT, ATTRACT, PLANAR, NEWTON_PAIR>(rows);
+    return;
+  }
+#endif
+  scalar_rows<DASHPOT, ATTRACT, FRICTION, PLANAR, EVFLAG, NEWTON_PAIR, SPECIAL>(rows, sink);
+}
+
+// the pairs of rows one at a time; SPECIAL: special bonds scale a pair by its special_lj
+template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, int EVFLAG, int NEWTON_PAIR,
+          int SPECIAL, class Sink>
+void PairGranHookeCohesive::scalar_rows(const Rows &rows, Sink &sink)
+{
+  using namespace GranCohesive;
+  const auto *_noalias const x = (const Vec3 *) atom->x[0];
+  const auto *_noalias const v = (DASHPOT || FRICTION) ? (const Vec3 *) atom->v[0] : nullptr;
+  const auto *_noalias const omega = FRICTION ? (const Vec3 *) atom->omega[0] : nullptr;
+  const double *_noalias const radius = atom->radius;
+  const int *_noalias const type = atom->type;
+  const double *const special_lj = force->special_lj;
+  const int nlocal = atom->nlocal, np1 = atom->ntypes + 1;
+  const double warn = overlap_warn;
+  const bool stats = EVFLAG && eflag_global;
+
+  for (int ii = rows.from; ii < rows.to; ii++) {
+    const int i = list->ilist[ii];
+    const double xi[3] = {x[i].x, x[i].y, PLANAR ? 0.0 : x[i].z};
+    const double radi = radius[i];
+    const Param *_noalias const prow = params + type[i] * np1;
+    const int *_noalias const jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    RowSums<FRICTION, PLANAR> sums;
+
+    for (int jj = 0; jj < jnum; jj++) {
+      double factor = 1.0;
+      if (SPECIAL) {
+        factor = special_lj[sbmask(jlist[jj])];
+        if (factor == 0.0) continue;
+      }
+      const int j = jlist[jj] & NEIGHMASK;
+      const Param &p = prow[type[j]];
+      const double radj = radius[j], radsum = radi + radj;
+      double del[3], rsq;
+      if (!within<PLANAR>(xi, x[j], ATTRACT ? radsum + p.range : radsum, del, rsq)) continue;
+      if (rsq <= COINCIDENT * COINCIDENT * radsum * radsum) {
+        record_coincident(i, j);    // no normal: the pair is left out
+        continue;
+      }
+
+      const S d[3] = {{del[0]}, {del[1]}, {del[2]}}, ri{radi}, rj{radj};
+      S dv[3], w[3];
+      motion<S, DASHPOT, FRICTION, PLANAR>(v, omega, &i, &j, ri, rj, dv, w);
+      const Contact<S, DASHPOT, FRICTION, PLANAR> c(d, {rsq}, ri, rj,
+                                                    {{p.kn}, {p.gamman}, {p.gammas}, {p.mu}}, dv, w);
+      const double gap = c.gap.m;
+      if (gap < -warn * radsum) record_overlap(i, j, gap, radsum);
+      double fij[3] = {c.f[0].m, c.f[1].m, c.f[2].m};
+      double ti[3] = {c.ti[0].m, c.ti[1].m, c.ti[2].m}, tj[3] = {c.tj[0].m, c.tj[1].m, c.tj[2].m};
+      if (SPECIAL)
+        for (int k = 0; k < 3; k++) {
+          fij[k] *= factor;
+          ti[k] *= factor;
+          tj[k] *= factor;
+        }
+      sums.add(fij, ti);
+      const bool jown = NEWTON_PAIR || j < nlocal;
+      if (jown) push_j<FRICTION, PLANAR>(rows.f[j], FRICTION ? &rows.torque[j] : nullptr, fij, tj);
+
+      if (EVFLAG) {
+        const double evdwl =
+            eflag_either ? factor * 0.5 * p.kn * (gap * gap - p.range * p.range) : 0.0;
+        sink.tally(i, j, nlocal, NEWTON_PAIR, evdwl, fij, del);
+        if (stats) {
+          const double share = jown ? factor : 0.5 * factor;    // a pair shared with another rank counts half
+          rows.stats[NPAIRS] += jown ? 1.0 : 0.5;
+          if (gap > 0.0) rows.stats[NATTRACT] += jown ? 1.0 : 0.5;
+          rows.stats[MAXOVERLAP] = fmax(rows.stats[MAXOVERLAP], -gap);
+          rows.stats[PDASHPOT] += share * c.pdash.m;
+          rows.stats[PFRICTION] += share * c.pfric.m;
+        }
+      }
+    }
+    sums.give(rows.f[i], FRICTION ? &rows.torque[i] : nullptr);
+  }
+}
+
+#if GRANCOH_PACKED
+// the pairs of rows collected in batches and computed several per instruction (with friction)
+template <int DASHPOT, int ATTRACT, int PLANAR, int NEWTON_PAIR>
+void PairGranHookeCohesive::packed_rows(const Rows &rows)
+{
+  using namespace GranCohesive;
+  const auto *_noalias const x = (const Vec3 *) atom->x[0];
+  const auto *_noalias const v = (const Vec3 *) atom->v[0];
+  const auto *_noalias const omega = (const Vec3 *) atom->omega[0];
+  const double *_noalias const radius = atom->radius;
+  const int *_noalias const type = atom->type;
+  const int nlocal = atom->nlocal, np1 = atom->ntypes + 1;
+  const double warn = overlap_warn, coincident2 = COINCIDENT * COINCIDENT;
+  const bool avx = have_avx();
+  const Param *const uni = uniform >= 0 ? params + uniform : nullptr;    // see select_kernels()
+
+  // room for a full batch plus the longest possible row: the arrays stay put during the step
+  PairBatch &b = *rows.batch;
+  b.reserve(PairBatch::SIZE + neighbor->oneatom + 1);
+  int n = 0, nrows = 0;
+
+  // the forces of the pairs in the batch, a lane each, then their sums row by row
+  auto flush = [&]() {
+    bool check;
+    if (avx)
+      check = uni ? packed_avx<DASHPOT, 1, PLANAR, 1>(b, b.pad(n, 4), uni, v, omega, coincident2, warn)
+                  : packed_avx<DASHPOT, 1, PLANAR, 0>(b, b.pad(n, 4), uni, v, omega, coincident2, warn);
+    else
+      check = uni ? packed_sse2<DASHPOT, 1, PLANAR, 1>(b, b.pad(n, 2), uni, v, omega, coincident2, warn)
+                  : packed_sse2<DASHPOT, 1, PLANAR, 0>(b, b.pad(n, 2), uni, v, omega, coincident2, warn);
+    int k = 0;
+    for (int row = 0; row < nrows; row++) {
+      const int i = b.i[k];
+      RowSums<1, PLANAR> sums;
+      for (; k < b.rowend[row]; k++) {
+        const int j = b.j[k];
+        if (check) {
+          const double radsum = b.radi[k] + b.radj[k];
+          if (b.rsq[k] <= coincident2 * radsum * radsum) {
+            record_coincident(i, j);    // no normal: the pair is left out
+            continue;
+          }
+          if (b.gap[k] < -warn * radsum) record_overlap(i, j, b.gap[k], radsum);
+        }
+        const double fij[3] = {b.fx[k], b.fy[k], PLANAR ? 0.0 : b.fz[k]};
+        const double ti[3] = {PLANAR ? 0.0 : b.tix[k], PLANAR ? 0.0 : b.tiy[k], b.tiz[k]};
+        const double tj[3] = {PLANAR ? 0.0 : b.tjx[k], PLANAR ? 0.0 : b.tjy[k], b.tjz[k]};
+        sums.add(fij, ti);
+        if (NEWTON_PAIR || j < nlocal) push_j<1, PLANAR>(rows.f[j], &rows.torque[j], fij, tj);
+      }
+      sums.give(rows.f[i], &rows.torque[i]);
+    }
+    n = nrows = 0;
+  };
+
+  for (int ii = rows.from; ii < rows.to; ii++) {
+    const int i = list->ilist[ii];
+    const double xi[3] = {x[i].x, x[i].y, PLANAR ? 0.0 : x[i].z};
+    const double radi = radius[i];
+    const Param *_noalias const prow = params + type[i] * np1;
+    const int *_noalias const jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+
+    // the pairs within reach, in list order
+    const int first = n;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double radj = radius[j];
+      const double reach = radi + radj + (ATTRACT ? (uni ? uni->range : prow[type[j]].range) : 0.0);
+      double del[3], rsq;
+      if (!within<PLANAR>(xi, x[j], reach, del, rsq)) continue;
+      if (!uni) b.p[n] = prow + type[j];
+      b.delx[n] = del[0];
+      b.dely[n] = del[1];
+      if (!PLANAR) b.delz[n] = del[2];
+      b.rsq[n] = rsq;
+      b.radi[n] = radi;
+      b.radj[n] = radj;
+      b.i[n] = i;
+      b.j[n] = j;
+      n++;
+    }
+    if (n > first) b.rowend[nrows++] = n;
+    if (n >= PairBatch::SIZE) flush();
+  }
+  if (n) flush();
+}
+#endif
+
+/* ---------------------------------------------------------------------- */
+
+template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, class Sink>
+void PairGranHookeCohesive::set_kernels(Kernel<Sink> *table)
+{
+  using P = PairGranHookeCohesive;
+  table[0] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 0, 0, Sink>;
+  table[1] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 1, 0, Sink>;
+  table[2] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 0, 0, Sink>;
+  table[3] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 1, 0, Sink>;
+  table[4] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 0, 1, Sink>;
+  table[5] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 1, 1, Sink>;
+  table[6] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 0, 1, Sink>;
+  table[7] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 1, 1, Sink>;
+}
+
+// the kernels for the terms in use and the dimension (2D: the planar kernels)
+template <class Sink> void PairGranHookeCohesive::fill_kernels(Kernel<Sink> *table)
+{
+  const int terms = dashpot_on * 4 + attract_on * 2 + friction_on;
+  if (domain->dimension == 2) {
+    switch (terms) {
+      case 0: set_kernels<0, 0, 0, 1>(table); break;
+      case 1: set_kernels<0, 0, 1, 1>(table); break;
+      case 2: set_kernels<0, 1, 0, 1>(table); break;
+      case 3: set_kernels<0, 1, 1, 1>(table); break;
+      case 4: set_kernels<1, 0, 0, 1>(table); break;
+      case 5: set_kernels<1, 0, 1, 1>(table); break;
+      case 6: set_kernels<1, 1, 0, 1>(table); break;
+      default: set_kernels<1, 1, 1, 1>(table); break;
+    }
+  } else {
+    switch (terms) {
+      case 0: set_kernels<0, 0, 0, 0>(table); break;
+      case 1: set_kernels<0, 0, 1, 0>(table); break;
+      case 2: set_kernels<0, 1, 0, 0>(table); break;
+      case 3: set_kernels<0, 1, 1, 0>(table); break;
+      case 4: set_kernels<1, 0, 0, 0>(table); break;
+      case 5: set_kernels<1, 0, 1, 0>(table); break;
+      case 6: set_kernels<1, 1, 0, 0>(table); break;
+      default: set_kernels<1, 1, 1, 0>(table); break;
+    }
+  }
+}
+
+}    // namespace LAMMPS_NS
+
+#endif
