@@ -16,8 +16,10 @@ add_test(NAME scene_shearcell_stickslip COMMAND ${Python3_EXECUTABLE} ${scene}/c
   --np 2 --var NT 15 --var steps 120000 --var outevery 50
   --expect events 3 10 --expect critical 1.15e5 1.40e5 --expect period 3.8 4.2
   --expect normal_mean 9.5e3 1.05e4)
+# 3 s on a quiet 2-core machine, 230 s under a competing load (doc/testing.md): the timeout is
+# for a hang, never for a slow machine
 set_tests_properties(scene_shearcell_stickslip PROPERTIES ENVIRONMENT "${test_env}" LABELS scene
-  TIMEOUT 600)
+  TIMEOUT 1800)
 
 # the 3D cell (9 x 9 rows, 4 deep, 360 spheres): the same stick-slip, with the per-area critical
 # stress about the 2D per-length one over 2r (6.6e4) and one lattice hop per cycle
@@ -26,7 +28,7 @@ add_test(NAME scene_shearcell3d_stickslip COMMAND ${Python3_EXECUTABLE} ${scene}
   --expect events 2 10 --expect critical 5.5e4 7.5e4 --expect period 3.8 4.2
   --expect normal_mean 9.5e3 1.05e4)
 set_tests_properties(scene_shearcell3d_stickslip PROPERTIES ENVIRONMENT "${test_env}" LABELS scene
-  TIMEOUT 600)
+  TIMEOUT 1800)
 
 # the deck's other branches start and run: 3D variant, rotating top row, every term off but kn,
 # rows' velocity, and snapshots (dump image: the GRAPHICS package from LAMMPS 2026 on)
