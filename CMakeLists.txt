@@ -127,7 +127,7 @@ if(NOT LAMMPS_BINARY_DIR AND GRANCOH_TESTS)
   endif()
 endif()
 if(LAMMPS_BINARY_DIR)
-  load_cache("${LAMMPS_BINARY_DIR}" READ_WITH_PREFIX HOST_ LAMMPS_SIZES PKG_PLUGIN)
+  load_cache("${LAMMPS_BINARY_DIR}" READ_WITH_PREFIX HOST_ LAMMPS_SIZES PKG_PLUGIN PKG_OPENMP)
   if(HOST_LAMMPS_SIZES)
     set(LAMMPS_SIZES "${HOST_LAMMPS_SIZES}")
   endif()
@@ -156,12 +156,31 @@ if(GRANCOH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# gran/hooke/cohesive/omp needs a LAMMPS with the OPENMP package (it links to its ThrOMP):
+# on by default where the LAMMPS build folder says it has it
+set(omp_default OFF)
+if(HOST_PKG_OPENMP AND EXISTS "${LAMMPS_SOURCE_DIR}/OPENMP/thr_omp.h")
+  set(omp_default ON)
+endif()
+option(GRANCOH_OMP "Build pair_style gran/hooke/cohesive/omp (needs LAMMPS's OPENMP package)"
+  ${omp_default})
+
 add_library(grancohesiveplugin MODULE
   src/grancohesiveplugin.cpp
   src/pair_gran_hooke_cohesive.cpp)
 target_link_libraries(grancohesiveplugin PRIVATE lammps_headers)
 target_compile_options(grancohesiveplugin PRIVATE -Wall -Wextra)
 set_target_properties(grancohesiveplugin PROPERTIES PREFIX "" SUFFIX ".so")
+if(GRANCOH_OMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+  target_sources(grancohesiveplugin PRIVATE src/pair_gran_hooke_cohesive_omp.cpp)
+  target_include_directories(grancohesiveplugin PRIVATE "${LAMMPS_SOURCE_DIR}/OPENMP")
+  target_compile_definitions(grancohesiveplugin PRIVATE GRANCOH_OMP)
+  target_link_libraries(grancohesiveplugin PRIVATE OpenMP::OpenMP_CXX)
+  message(STATUS "pair_style gran/hooke/cohesive/omp: on")
+else()
+  message(STATUS "pair_style gran/hooke/cohesive/omp: off (needs a LAMMPS build with PKG_OPENMP)")
+endif()
 
 # Installation, in the layout of a cluster's software tree:
 #   <prefix>/lib/lammps/plugins/grancohesiveplugin.so   (a folder for LAMMPS_PLUGIN_PATH)

@@ -1,10 +1,19 @@
-/* Plugin entry point: `plugin load grancohesiveplugin.so` registers
-   pair_style gran/hooke/cohesive. */
+/* ----------------------------------------------------------------------
+   gran/hooke/cohesive plugin for LAMMPS: the entry point.
+   `plugin load grancohesiveplugin.so` registers pair_style gran/hooke/cohesive
+   and, where LAMMPS has the OPENMP package, gran/hooke/cohesive/omp.
+
+   This software is distributed under the GNU General Public License,
+   version 2 (see LICENSE).
+------------------------------------------------------------------------- */
 
 #include "lammpsplugin.h"
 #include "version.h"
 
 #include "pair_gran_hooke_cohesive.h"
+#if defined(GRANCOH_OMP)
+#include "pair_gran_hooke_cohesive_omp.h"
+#endif
 
 using namespace LAMMPS_NS;
 
@@ -12,6 +21,13 @@ static Pair *gran_hooke_cohesive_creator(LAMMPS *lmp)
 {
   return new PairGranHookeCohesive(lmp);
 }
+
+#if defined(GRANCOH_OMP)
+static Pair *gran_hooke_cohesive_omp_creator(LAMMPS *lmp)
+{
+  return new PairGranHookeCohesiveOMP(lmp);
+}
+#endif
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
@@ -25,4 +41,10 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.creator.v1 = (lammpsplugin_factory1 *) &gran_hooke_cohesive_creator;
   plugin.handle = handle;
   (*register_plugin)(&plugin, lmp);
+#if defined(GRANCOH_OMP)
+  plugin.name = "gran/hooke/cohesive/omp";
+  plugin.info = "cohesive granular friction (Matthey and Hansen 1998), OpenMP threads, v0.1";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &gran_hooke_cohesive_omp_creator;
+  (*register_plugin)(&plugin, lmp);
+#endif
 }

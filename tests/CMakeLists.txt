@@ -151,3 +151,13 @@ foreach(prog test_balance test_crosscheck)
     needs_skip(${prog}_sse2 "${prefix_packages}")
   endif()
 endforeach()
+
+# gran/hooke/cohesive/omp: equal to the plain style with 1, 2 and 4 threads (test_omp), and
+# with 2 threads the same on 2 MPI ranks as on 1 (2D and 3D shear cells, 1000 steps)
+if(GRANCOH_OMP)
+  add_lammps_gtest(test_omp NEEDS OPENMP)
+  foreach(cell shear2d shear3d)
+    add_deck_test(deck_omp_${cell}_mpi NEEDS OPENMP ${decks}/${cell}_mpi.in --np 2 --var threads 2
+      --same-as-np 1 --rtol 1e-8 --expect "gran/hooke/cohesive/omp")
+  endforeach()
+endif()

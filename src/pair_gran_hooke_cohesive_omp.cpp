@@ -1,0 +1,111 @@
+/* ----------------------------------------------------------------------
+   gran/hooke/cohesive plugin for LAMMPS: pair_style gran/hooke/cohesive/omp.
+   Each thread runs the plain style's force loop on its share of the rows,
+   with its own force and torque arrays, batch and sums of the global vector.
+
+   This software is distributed under the GNU General Public License,
+   version 2 (see LICENSE).
+------------------------------------------------------------------------- */
+
+#include "pair_gran_hooke_cohesive_omp.h"
+#include "pair_gran_hooke_cohesive_kernel.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "fix_omp.h"
+#include "force.h"
+#include "neigh_list.h"
+#include "suffix.h"
+#include "timer.h"
+
+#include "omp_compat.h"
+
+using namespace LAMMPS_NS;
+
+// the thread's tallies of energy and virial, reduced by fix omp
+struct PairGranHookeCohesiveOMP::ThreadSink {
+  PairGranHookeCohesiveOMP &pair;
+  ThrData *thr;
+  void tally(int i, int j, int nlocal, int newton, double evdwl, const double fij[3],
+             const double del[3])
+  {
+    pair.ev_tally_xyz_thr(&pair, i, j, nlocal, newton, evdwl, 0.0, fij[0], fij[1], fij[2],
+                          del[0], del[1], del[2], thr);
+  }
+};
+
+/* ---------------------------------------------------------------------- */
+
+PairGranHookeCohesiveOMP::PairGranHookeCohesiveOMP(LAMMPS *lmp) :
+    PairGranHookeCohesive(lmp), ThrOMP(lmp, THR_PAIR)
+{
+  suffix_flag |= Suffix::OMP;
+  respa_enable = 0;
+  for (auto &k : thread_kernel) k = nullptr;
+}
+
+PairGranHookeCohesiveOMP::~PairGranHookeCohesiveOMP()
+{
+  for (auto *b : thread_batch) delete b;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranHookeCohesiveOMP::select_kernels()
+{
+  PairGranHookeCohesive::select_kernels();
+  fill_kernels<ThreadSink>(thread_kernel);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairGranHookeCohesiveOMP::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  if (terms_stale) update_terms();
+
+  const int nall = atom->nlocal + atom->nghost;
+  const int nthreads = comm->nthreads;
+  const int inum = list->inum;
+  const int index = kernel_index();
+  while ((int) thread_batch.size() < nthreads) thread_batch.push_back(new PairBatch);
+  thread_stats.assign((size_t) nthreads * NSTATS, 0.0);
+
+#if defined(_OPENMP)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag)
+#endif
+  {
+    int ifrom, ito, tid;
+    loop_setup_thr(ifrom, ito, tid, inum, nthreads);
+    ThrData *thr = fix->get_thr(tid);
+    thr->timer(Timer::START);
+    ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
+
+    const Rows rows{ifrom, ito, (GranCohesive::Vec3 *) thr->get_f()[0],
+                    friction_on ? (GranCohesive::Vec3 *) thr->get_torque()[0] : nullptr,
+                    thread_batch[tid], &thread_stats[(size_t) tid * NSTATS]};
+    ThreadSink sink{*this, thr};
+    (this->*thread_kernel[index])(rows, sink);
+
+    thr->timer(Timer::PAIR);
+    reduce_thr(this, eflag, vflag, thr);
+  }
+
+  // the global vector: the threads' sums, and the largest overlap of any
+  for (int k = 0; k < NSTATS; k++) pvector[k] = 0.0;
+  for (int t = 0; t < nthreads; t++) {
+    const double *s = &thread_stats[(size_t) t * NSTATS];
+    for (int k = 0; k < NSTATS; k++)
+      pvector[k] = k == MAXOVERLAP ? MAX(pvector[k], s[k]) : pvector[k] + s[k];
+  }
+  check_point();
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairGranHookeCohesiveOMP::memory_usage()
+{
+  double bytes = memory_usage_thr() + PairGranHookeCohesive::memory_usage();
+  for (const auto *b : thread_batch) bytes += b->bytes();
+  return bytes;
+}

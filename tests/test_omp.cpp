@@ -1,0 +1,107 @@
+// gran/hooke/cohesive/omp against the plain style: forces, torques, energy, virial and the
+// global vector with 1, 2 and 4 threads, 2D and 3D, newton on and off, on an energy step (the
+// scalar loop) and after plain steps (the packed lanes).  Needs LAMMPS's OPENMP package.
+#include "reference_model.h"
+
+#include "comm.h"
+
+using namespace grancoh_test;
+
+namespace {
+
+const Coeffs ALL_TERMS{5e3, 20.0, 0.05, 30.0, 0.5};
+
+struct Snapshot {
+  std::vector<Vec> f, t, x;
+  double pe, press;
+  std::vector<double> stats;
+};
+
+// the cluster after a step with energy (run 0), or after steps without (run 3); threads 0:
+// the plain style
+Snapshot snapshot(int dim, const std::string &newton, int threads, bool plain_steps)
+{
+  Lammps L;
+  if (threads > 0) L.cmds({"package omp " + std::to_string(threads), "suffix omp"});
+  const auto bodies = random_cluster(L, dim, dim == 2 ? 8 : 5, 11, true, newton, 2);
+  L.cmds({"pair_style gran/hooke/cohesive", ALL_TERMS.pair_coeff(),
+          "pair_coeff 1 2 kn 4e3 gamman 15 range 0.04 gammas 25 mu 0.4",
+          "compute pp all pair gran/hooke/cohesive", "fix 1 all nve/sphere",
+          std::string(dim == 2 ? "fix 2 all enforce2d" : "fix 2 all nve/sphere"), "timestep 1e-4",
+          "thermo_style custom step pe press c_pp[1] c_pp[2] c_pp[3] c_pp[4] c_pp[5]",
+          "thermo_modify norm no"});
+  if (dim == 3) L.cmd("unfix 2");
+  if (plain_steps) L.cmds({"thermo_style custom step", "run 3 post no"});
+  else L.cmd("run 0 post no");
+  EXPECT_EQ(std::string(L.lmp->force->pair_style),
+            threads > 0 ? "gran/hooke/cohesive/omp" : "gran/hooke/cohesive");
+  Snapshot s{{}, {}, {}, 0.0, 0.0, {}};
+  for (int tag = 1; tag <= (int) bodies.size(); tag++) {
+    s.f.push_back(L.force(tag));
+    s.t.push_back(L.torque(tag));
+    s.x.push_back(L.position(tag));
+  }
+  if (!plain_steps) {
+    s.pe = L.pe();
+    s.press = L.scalar("thermo_press");
+    auto *pp = L.lmp->modify->get_compute_by_id("pp");
+    pp->compute_vector();
+    s.stats.assign(pp->vector, pp->vector + 5);
+  }
+  return s;
+}
+
+void expect_close(const Vec &a, const Vec &b, double scale, const std::string &what)
+{
+  for (int d = 0; d < 3; d++) EXPECT_NEAR(a[d], b[d], 1e-12 * scale) << what << " " << d;
+}
+
+struct Case {
+  int dim;
+  std::string newton;
+};
+
+class Threads : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Threads, EqualThePlainStyle)
+{
+  const Case c = GetParam();
+  for (bool plain_steps : {false, true}) {
+    const Snapshot plain = snapshot(c.dim, c.newton, 0, plain_steps);
+    double fscale = 0.0, tscale = 0.0;
+    for (size_t k = 0; k < plain.f.size(); k++) {
+      fscale = std::max(fscale, norm(plain.f[k]));
+      tscale = std::max(tscale, norm(plain.t[k]));
+    }
+    ASSERT_GT(fscale, 10.0) << "the cluster must be in contact";
+    ASSERT_GT(tscale, 1.0) << "and in friction";
+    for (int threads : {1, 2, 4}) {
+      const std::string what = std::to_string(c.dim) + "D newton " + c.newton + ", " +
+          std::to_string(threads) + " threads" + (plain_steps ? ", plain steps" : ", energy step");
+      const Snapshot omp = snapshot(c.dim, c.newton, threads, plain_steps);
+      ASSERT_EQ(omp.f.size(), plain.f.size());
+      for (size_t k = 0; k < plain.f.size(); k++) {
+        expect_close(omp.f[k], plain.f[k], fscale, what + ": force on " + std::to_string(k + 1));
+        expect_close(omp.t[k], plain.t[k], tscale, what + ": torque on " + std::to_string(k + 1));
+        expect_close(omp.x[k], plain.x[k], 1.0, what + ": position of " + std::to_string(k + 1));
+      }
+      if (!plain_steps) {
+        EXPECT_NEAR(omp.pe, plain.pe, 1e-12 * std::fabs(plain.pe)) << what;
+        EXPECT_NEAR(omp.press, plain.press, 1e-12 * std::fabs(plain.press)) << what;
+        for (int k = 0; k < 5; k++)
+          EXPECT_NEAR(omp.stats[k], plain.stats[k], 1e-12 * std::fabs(plain.stats[k]))
+              << what << ": global vector " << k + 1;
+        EXPECT_GT(plain.stats[1], 0.0) << "pairs in the attraction zone";
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(DimensionsAndNewton, Threads,
+                         ::testing::Values(Case{2, "on"}, Case{2, "off"}, Case{3, "on"},
+                                           Case{3, "off"}),
+                         [](const auto &info) {
+                           return std::to_string(info.param.dim) + "D_newton_" + info.param.newton;
+                         });
+
+}    // namespace
