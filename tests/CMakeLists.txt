@@ -100,6 +100,12 @@ add_lammps_gtest(test_balance)
 add_lammps_gtest(test_style)
 add_lammps_gtest(test_workflows)
 add_lammps_gtest(test_special_bonds NEEDS MOLECULE)
+add_lammps_gtest(test_bookkeeping)
+# the global vector on 2 ranks against one process
+add_test(NAME test_bookkeeping_np2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2
+  $<TARGET_FILE:test_bookkeeping> --gtest_filter=Ranks.*)
+gtest_env(test_bookkeeping_np2 env)
+set_tests_properties(test_bookkeeping_np2 PROPERTIES ENVIRONMENT "${env}" LABELS unit)
 
 # deck-level tests: tools/lmp runs a deck, run_deck.py checks what it printed
 #   add_deck_test(<name> [NEEDS <package>]... <run_deck.py arguments>)

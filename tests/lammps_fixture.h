@@ -18,6 +18,8 @@
 #include <array>
 #include <cstdio>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -98,6 +100,24 @@ class Lammps {
 
   LAMMPS_NS::LAMMPS *lmp;
 };
+
+inline std::string read_file(const std::string &path)
+{
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// what LAMMPS wrote to its log while running the commands (warnings go there)
+inline std::string logged(Lammps &L, const std::string &name, const std::vector<std::string> &lines)
+{
+  const std::string file = testing::TempDir() + name + ".log";
+  L.cmd("log " + file);
+  L.cmds(lines);
+  L.cmd("log none");
+  return read_file(file);
+}
 
 // Two particles of radius ri, rj, mass 1 each, in a non-periodic box; all else set by the caller.
 inline void two_particles(Lammps &L, int dim, double ri, double rj, const Vec &xi, const Vec &xj,

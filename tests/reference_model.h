@@ -83,9 +83,10 @@ inline std::vector<LocalPair> pair_local(Lammps &L, const std::string &keywords)
 }
 
 // A jittered, polydisperse, overlapping cluster of n^dim particles with random velocities and
-// spins (mass 1, radius 0.85 to 1.15, spacing 1.9). Returns the bodies as created.
+// spins (mass 1, radius 0.85 to 1.15, spacing 1.9), of types 1 to ntypes in turn. Returns the
+// bodies as created.
 inline std::vector<Body> random_cluster(Lammps &L, int dim, int n, unsigned seed, bool periodic,
-                                        const std::string &newton = "on")
+                                        const std::string &newton = "on", int ntypes = 1)
 {
   std::mt19937 gen(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -96,7 +97,7 @@ inline std::vector<Body> random_cluster(Lammps &L, int dim, int n, unsigned seed
           "newton " + newton, "comm_modify vel yes",
           "region box block 0 " + num(len) + " 0 " + num(len) + " " +
               (dim == 2 ? std::string("-0.5 0.5") : "0 " + num(len)),
-          "create_box 1 box"});
+          "create_box " + std::to_string(ntypes) + " box"});
   std::vector<Body> bodies;
   const int nz = dim == 2 ? 1 : n;
   for (int k = 0; k < nz; k++)
@@ -110,7 +111,7 @@ inline std::vector<Body> random_cluster(Lammps &L, int dim, int n, unsigned seed
         b.w = {dim == 2 ? 0.0 : u(gen), dim == 2 ? 0.0 : u(gen), u(gen)};
         bodies.push_back(b);
         const int tag = static_cast<int>(bodies.size());
-        L.cmd("create_atoms 1 single " + num(b.x[0]) + " " + num(b.x[1]) + " " + num(b.x[2]) + " units box");
+        L.cmd("create_atoms " + std::to_string(1 + (tag - 1) % ntypes) + " single " + num(b.x[0]) + " " + num(b.x[1]) + " " + num(b.x[2]) + " units box");
         L.cmd("set atom " + std::to_string(tag) + " diameter " + num(2 * b.radius));
         set_motion(L, tag, b.v, b.w);
       }

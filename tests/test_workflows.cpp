@@ -6,30 +6,9 @@
 #include "error.h"
 #include "neighbor.h"
 
-#include <fstream>
-#include <sstream>
-
 using namespace grancoh_test;
 
 namespace {
-
-std::string read_file(const std::string &path)
-{
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// what LAMMPS wrote to its log while running the commands (warnings go there)
-std::string logged(Lammps &L, const std::string &name, const std::vector<std::string> &lines)
-{
-  const std::string file = testing::TempDir() + name + ".log";
-  L.cmd("log " + file);
-  L.cmds(lines);
-  L.cmd("log none");
-  return read_file(file);
-}
 
 /* ---------------------------------------------------------------------- */
 // An empty box filled by fix pour or fix deposit: the cutoff covers the particles to come
