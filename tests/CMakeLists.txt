@@ -142,7 +142,12 @@ add_deck_test(deck_rank1_error_in_log ${decks}/rank1_messages.in --np 2 --log-on
 add_deck_test(deck_paper_settings_are_quiet ${decks}/two_discs.in
   --expect "^Loop time" --expect "(?s)^((?!WARNING: Pair gran).)*$")
 
-# the packed kernel's SSE2 lanes: on a CPU with AVX only GRANCOH_NO_AVX=1 reaches them
+# the packed kernel's SSE2 lanes: on a CPU with AVX only GRANCOH_NO_AVX=1 reaches them; both
+# lanes give the same numbers, so callgrind tells which ran (skipped without valgrind or AVX)
+add_test(NAME lanes_no_avx_reaches_sse2 COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lanes_check.py
+  ${decks}/two_discs.in)
+set_tests_properties(lanes_no_avx_reaches_sse2 PROPERTIES ENVIRONMENT "${test_env}" LABELS deck
+  SKIP_RETURN_CODE 77)
 foreach(prog test_balance test_crosscheck)
   if(TARGET ${prog})
     get_property(packages TARGET ${prog} PROPERTY lammps_needs)
