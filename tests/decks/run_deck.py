@@ -20,82 +20,27 @@ import argparse
 import glob
 import os
 import re
-import subprocess
 import sys
-import tempfile
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-LMP = os.path.join(TOP, "tools", "lmp")
-
-
-def scratch():
-    """A fresh working folder for one run, removed afterwards: under $GRANCOH_TMP when set
-    (CTest sets it to tests/tmp of the build folder, so that two suites never share a path),
-    else in the system's temporary folder."""
-    root = os.environ.get("GRANCOH_TMP") or None
-    if root:
-        os.makedirs(root, exist_ok=True)
-    return tempfile.TemporaryDirectory(prefix="grancoh-", dir=root)
+sys.path.insert(0, os.path.join(TOP, "tools"))
+import lammps_run  # noqa: E402
+# the thermo parser and comparison the deck checkers share (by_step, thermo, compare) and the
+# scratch folder, under these names for the checkers that import them from here
+from lammps_run import by_step, compare, scratch, thermo, thermo_rows  # noqa: E402,F401
 
 
 def run(deck, np, variables, workdir, log_only=False):
-    cmd = [LMP, "-in", os.path.abspath(deck), "-log", "log.lammps", "-echo",
-           "log" if log_only else "screen"] + (["-screen", "none"] if log_only else [])
-    for name, value in variables:
-        cmd += ["-var", name, value]
-    if np > 1:
-        cmd = ["mpirun", "--oversubscribe", "-np", str(np)] + cmd
-    proc = subprocess.run(cmd, cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          text=True, timeout=1200)
+    """Run deck through tools/lmp on np ranks in workdir, echoing its commands: (exit code,
+    what it printed), or with log_only (-screen none) (exit code, its log.lammps)."""
+    cmd = lammps_run.command(deck, variables, np, echo="log" if log_only else "screen",
+                             screen=not log_only)
+    rc, out = lammps_run.run(cmd, workdir, timeout=1200)
     if log_only:
         log = os.path.join(workdir, "log.lammps")
         with open(log) if os.path.exists(log) else open(os.devnull) as f:
-            return proc.returncode, f.read()
-    return proc.returncode, proc.stdout
-
-
-def thermo_rows(text):
-    """Every thermo row of every run, as (header, values)."""
-    rows, header = [], None
-    for line in text.splitlines():
-        words = line.split()
-        if words[:1] == ["Step"]:
-            header = words
-            continue
-        if header and line.startswith("Loop time"):
-            header = None
-            continue
-        if header and len(words) == len(header):
-            try:
-                rows.append((header, [float(w) for w in words]))
-            except ValueError:
-                pass
-    return rows
-
-
-def thermo(text):
-    """All thermo rows of all runs, as lists of floats."""
-    return [values for _, values in thermo_rows(text)]
-
-
-def compare(a, b, rtol, what, atol=0.0):
-    if not a or len(a) != len(b):
-        return f"{what}: {len(a)} thermo rows against {len(b)}"
-    worst, excess, where = 0.0, 0.0, ""
-    for row, (ra, rb) in enumerate(zip(a, b)):
-        if len(ra) != len(rb):
-            return f"{what}: thermo rows of {len(ra)} and {len(rb)} columns"
-        for col, (x, y) in enumerate(zip(ra, rb)):
-            scale = max(abs(x), abs(y), 1e-300)
-            if abs(x - y) / scale > worst:
-                where = f" at row {row} column {col + 1}: {x!r} against {y!r}"
-            worst = max(worst, abs(x - y) / scale)
-            excess = max(excess, abs(x - y) / (atol + rtol * scale) if atol + rtol * scale > 0 else
-                         (0.0 if x == y else float("inf")))
-    extra = f", atol {atol:g}" if atol > 0 else ""
-    print(f"{what}: {len(a)} rows, largest relative difference {worst:.3e} (tolerance {rtol:g}{extra})"
-          + (where if worst > 0 else ""))
-    return None if excess <= 1.0 else f"{what}: difference {worst:.3e} exceeds {rtol:g}{extra}"
+            return rc, f.read()
+    return rc, out
 
 
 def grid_vars(grid):
@@ -155,7 +100,7 @@ def main():
             print(f"{len(files)} non-empty files {pattern}: {sorted(map(os.path.basename, files))}")
             if len(files) != int(count):
                 failures.append(f"{len(files)} non-empty files {pattern}, expected {count}")
-        base = thermo(out)
+        base = thermo_rows(out)
         what = f"{args.np} ranks" + (f" ({args.grid})" if args.grid else "")
         others = [(np, None) for np in args.same_as_np] + [(int(np), g) for np, g in args.same_as_grid]
         for np, grid in others:
@@ -165,19 +110,16 @@ def main():
                 failures.append(f"the run on {np} ranks failed:\n{out2[-2000:]}")
                 continue
             other = f"{np} ranks" + (f" ({grid})" if grid else "")
-            msg = compare(base, thermo(out2), args.rtol, f"{what} against {other}", args.atol)
-            if msg:
-                failures.append(msg)
+            failures += compare(base, thermo_rows(out2), args.rtol, args.atol,
+                                f"{what} against {other}")[0]
         if args.compare_deck:
             with scratch() as work2:
                 rc2, out2 = run(args.compare_deck, args.np, args.var, work2)
             if rc2 != 0:
                 failures.append(f"{args.compare_deck} failed:\n{out2[-2000:]}")
             else:
-                msg = compare(base, thermo(out2), args.rtol, f"{args.deck} against {args.compare_deck}",
-                              args.atol)
-                if msg:
-                    failures.append(msg)
+                failures += compare(base, thermo_rows(out2), args.rtol, args.atol,
+                                    f"{args.deck} against {args.compare_deck}")[0]
     return finish(failures)
 
 

@@ -26,7 +26,7 @@ import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from run_deck import finish, run, scratch, thermo_rows    # noqa: E402
+from run_deck import by_step, compare, finish, run, scratch, thermo_rows  # noqa: E402,F401
 
 TROUBLE = re.compile(r"^ERROR.*$|Lost atoms", re.MULTILINE)
 
@@ -48,40 +48,6 @@ def trouble(text):
                 pass
         pos += len(line)
     return sorted(found)
-
-
-def by_step(rows):
-    out = {}
-    for header, values in rows:
-        step = int(values[header.index("Step")])
-        out.setdefault(step, dict(zip(header, values)))
-    return out
-
-
-def compare(a, b, rtol, atol, what, ignore=()):
-    failures = []
-    if sorted(a) != sorted(b):
-        return [f"{what}: steps {sorted(a)[:5]}... against {sorted(b)[:5]}... ({len(a)} and {len(b)} rows)"]
-    worst_all = 0.0
-    cols = [c for c in a[min(a)] if c != "Step" and c not in ignore]
-    for col in cols:
-        worst, where = 0.0, None
-        for step in sorted(a):
-            x, y = a[step].get(col), b[step].get(col)
-            if x is None or y is None:
-                continue
-            diff = abs(x - y)
-            scale = max(abs(x), abs(y), 1e-300)
-            if diff / scale > worst:
-                worst, where = diff / scale, (step, x, y)
-            if diff > atol + rtol * scale:
-                failures.append(f"{what}: {col} at step {step}: {x!r} against {y!r}")
-        worst_all = max(worst_all, worst)
-        at = f" (step {where[0]}: {where[1]!r} against {where[2]!r})" if where else ""
-        print(f"  {col:>12}: largest relative difference {worst:.3e}{at}")
-    print(f"{what}: {len(a)} steps, largest relative difference {worst_all:.3e} "
-          f"(tolerance rtol {rtol:g}, atol {atol:g})")
-    return failures[:5], worst_all
 
 
 def main():
@@ -149,8 +115,8 @@ def main():
             failures.append(f"the run with {args.compare_var} failed:\n{out2[-2000:]}")
         else:
             what = f"{args.np} rank(s): {args.var} against {variables}"
-            msgs, worst = compare(by_step(rows), by_step(thermo_rows(out2)), args.rtol, args.atol, what,
-                                   args.ignore)
+            msgs, worst = compare(rows, thermo_rows(out2), args.rtol, args.atol, what, args.ignore,
+                                  match="step")
             failures += msgs
             if args.min_diff is not None and worst < args.min_diff:
                 failures.append(f"largest difference {worst:.3e} below {args.min_diff:g}: "

@@ -17,8 +17,10 @@ import subprocess
 import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(TOP, "tools"))
 sys.path.insert(0, os.path.join(TOP, "tests", "decks"))
-from run_deck import compare, finish, run, scratch, thermo  # noqa: E402
+import lammps_run  # noqa: E402
+from run_deck import compare, finish, run, scratch, thermo_rows  # noqa: E402
 
 PLUGIN = "grancohesiveplugin.so"
 LAYOUT = ("lib/lammps/plugins/" + PLUGIN, "share/doc/grancohesive/pair_gran_hooke_cohesive.rst",
@@ -27,12 +29,8 @@ LAYOUT = ("lib/lammps/plugins/" + PLUGIN, "share/doc/grancohesive/pair_gran_hook
 
 def lammps(deck, np, env, workdir):
     """The LAMMPS executable on DECK, with the environment env."""
-    cmd = [os.environ["GRANCOH_LMP"], "-in", deck, "-log", "log.lammps", "-echo", "screen"]
-    if np > 1:
-        cmd = ["mpirun", "--oversubscribe", "-np", str(np)] + cmd
-    proc = subprocess.run(cmd, cwd=workdir, env=env, stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT, text=True, timeout=600)
-    return proc.returncode, proc.stdout
+    cmd = lammps_run.command(deck, (), np, echo="screen", lmp=os.environ["GRANCOH_LMP"])
+    return lammps_run.run(cmd, workdir, timeout=600, env=env)
 
 
 def main():
@@ -78,7 +76,7 @@ def main():
 
         with scratch() as run_dir:
             rc, out = run(deck, 1, [], run_dir)
-        reference = thermo(out)
+        reference = thermo_rows(out)
         if rc != 0 or not reference:
             return finish(failures + [f"{deck} through tools/lmp failed (exit {rc}):\n{out[-2000:]}"])
         env["LAMMPS_PLUGIN_PATH"] = plugin_dir
@@ -92,10 +90,8 @@ def main():
             if f"Loaded 1 plugins from {plugin_dir}" not in out:
                 failures.append(f"on {np} rank(s) LAMMPS did not report loading 1 plugin from {plugin_dir}")
             # serially the same binary code on the same input: bit for bit
-            msg = compare(thermo(out), reference, 0.0 if np == 1 else 1e-10,
-                          f"installed plugin on {np} rank(s) against the build's, serial")
-            if msg:
-                failures.append(msg)
+            failures += compare(thermo_rows(out), reference, 0.0 if np == 1 else 1e-10, 0.0,
+                                f"installed plugin on {np} rank(s) against the build's, serial")[0]
     return finish(failures)
 
 

@@ -21,6 +21,7 @@ import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(TOP, "tools"))
+import lammps_run  # noqa: E402
 import stickslip  # noqa: E402
 sys.path.insert(0, os.path.join(TOP, "tests", "decks"))
 from run_deck import finish, scratch  # noqa: E402
@@ -30,9 +31,7 @@ NUMBER = r"([-+0-9.eE]+|nan)"
 
 
 def run(np, args, work):
-    cmd = [sys.executable, SCRIPT] + args + ["--png", "stress.png"]
-    if np > 1:
-        cmd = ["mpirun", "--oversubscribe", "-np", str(np)] + cmd
+    cmd = lammps_run.mpirun(np) + [sys.executable, SCRIPT] + args + ["--png", "stress.png"]
     proc = subprocess.run(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                           text=True, timeout=1200)
     return proc.returncode, proc.stdout, proc.stderr
