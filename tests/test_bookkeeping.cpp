@@ -215,6 +215,20 @@ TEST(Stats, FrictionPowerAtTheCoulombCap)
   EXPECT_EQ(s[3], 0.0) << "no dashpot";
 }
 
+// gammas without mu, or mu without gammas, is no friction (the style warns): such a run needs no
+// ghost velocities and gets the spring's force alone
+TEST(Terms, HalfAFrictionNeedsNoGhostVelocities)
+{
+  for (const std::string half : {"mu 0.5", "gammas 30"}) {
+    Lammps L;
+    two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {1.9, 0, 0});
+    set_motion(L, 1, {0, 1.0, 0}, {0, 0, 2.0});
+    L.cmds({"comm_modify vel no", "pair_coeff * * kn 1e3 " + half});
+    EXPECT_EQ(L.error_of("run 0 post no"), "") << half;
+    expect_vec(L.force(1), {-100.0, 0, 0}, 1e-12, half);
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 // Warnings, each just above and just below its threshold
 
