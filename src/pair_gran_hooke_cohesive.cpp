@@ -47,12 +47,8 @@ constexpr double DT_WARN = 0.1;
 
 PairGranHookeCohesive::PairGranHookeCohesive(LAMMPS *lmp) : Pair(lmp)
 {
-  single_enable = 1;
-  restartinfo = 1;
   writedata = 1;
-  finitecutflag = 1;
-  no_virial_fdotr_compute = 0;
-  comm_forward = comm_reverse = 0;
+  finitecutflag = 1;    // atom2cut(), radii2cut(): neighbor multi with collection/interval
 
   nextra = NSTATS;
   pvector = new double[nextra];
@@ -139,12 +135,15 @@ void PairGranHookeCohesive::settings(int narg, char **arg)
     const std::string key = arg[iarg];
     bool *given = key == "overlap/warn" ? &have_warn : key == "cutoff" ? &have_cutoff : nullptr;
     if (!given)
-      error->all(FLERR, "Pair gran/hooke/cohesive: unknown pair_style keyword {} "
-                 "(expected overlap/warn or cutoff)", key);
-    if (*given) error->all(FLERR, "Pair gran/hooke/cohesive: pair_style keyword {} given twice", key);
+      error->all(FLERR,
+                 "Pair gran/hooke/cohesive: unknown pair_style keyword {} "
+                 "(expected overlap/warn or cutoff)",
+                 key);
+    if (*given)
+      error->all(FLERR, "Pair gran/hooke/cohesive: pair_style keyword {} given twice", key);
     *given = true;
     if (iarg + 1 >= narg)
-      error->all(FLERR, "Pair gran/hooke/cohesive: keyword {} needs a value", key);
+      utils::missing_cmd_args(FLERR, "pair_style gran/hooke/cohesive " + key, error);
     const char *text = arg[iarg + 1];
     if (!utils::is_double(text))
       error->all(FLERR, "Pair gran/hooke/cohesive: {} value {} is not a number", key, text);
@@ -168,7 +167,7 @@ void PairGranHookeCohesive::settings(int narg, char **arg)
 void PairGranHookeCohesive::coeff(int narg, char **arg)
 {
   if (narg < 2)
-    error->all(FLERR, "Incorrect args for pair coefficients: pair_coeff I J kn value [keyword value ...]");
+    utils::missing_cmd_args(FLERR, "pair_coeff (I J kn value [keyword value ...])", error);
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
@@ -182,13 +181,15 @@ void PairGranHookeCohesive::coeff(int narg, char **arg)
     int k = 0;
     while (k < NKEYS && key != KEYWORDS[k]) k++;
     if (k == NKEYS)
-      error->all(FLERR, "Pair gran/hooke/cohesive: unknown pair_coeff keyword {} "
-                 "(expected kn, gamman, range, gammas or mu)", key);
-    if (iarg + 1 >= narg)
-      error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff keyword {} needs a value", key);
+      error->all(FLERR,
+                 "Pair gran/hooke/cohesive: unknown pair_coeff keyword {} "
+                 "(expected kn, gamman, range, gammas or mu)",
+                 key);
+    if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "pair_coeff " + key, error);
     const char *text = arg[iarg + 1];
     if (!utils::is_double(text))
-      error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff {} value {} is not a number", key, text);
+      error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff {} value {} is not a number", key,
+                 text);
     if (given[k])
       error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff keyword {} given twice", key);
     value[k] = utils::numeric(FLERR, text, false, lmp);
@@ -200,9 +201,10 @@ void PairGranHookeCohesive::coeff(int narg, char **arg)
   }
   if (!given[KN]) error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff requires keyword kn");
   if ((value[GAMMAS] > 0.0) != (value[MU] > 0.0) && comm->me == 0)
-    error->warning(FLERR, "Pair gran/hooke/cohesive: shear friction needs both gammas and mu; "
-                   "with gammas {} and mu {} types {} {} have none", value[GAMMAS], value[MU], arg[0],
-                   arg[1]);
+    error->warning(FLERR,
+                   "Pair gran/hooke/cohesive: shear friction needs both gammas and mu; "
+                   "with gammas {} and mu {} types {} {} have none",
+                   value[GAMMAS], value[MU], arg[0], arg[1]);
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
@@ -212,7 +214,9 @@ void PairGranHookeCohesive::coeff(int narg, char **arg)
       count++;
     }
   }
-  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients: no type pair in {} {}", arg[0], arg[1]);
+  if (count == 0)
+    error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff {} {} selects no type pair", arg[0],
+               arg[1]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -272,11 +276,13 @@ void PairGranHookeCohesive::init_style()
 
   // a range beyond the box is no short-range attraction (and LAMMPS's bins would fail)
   const double *prd = domain->prd;
-  const double box = domain->dimension == 2 ? MIN(prd[0], prd[1]) : MIN(prd[0], MIN(prd[1], prd[2]));
+  const double box = domain->dimension == 2 ? MIN(prd[0], prd[1])
+                                            : MIN(prd[0], MIN(prd[1], prd[2]));
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++)
       if (handled[i] && handled[j] && coeffs[RANGE][i][j] >= box)
-        error->all(FLERR, "Pair gran/hooke/cohesive: range {} of types {} {} is not shorter than "
+        error->all(FLERR,
+                   "Pair gran/hooke/cohesive: range {} of types {} {} is not shorter than "
                    "the box ({}): the attraction must be short-ranged",
                    coeffs[RANGE][i][j], i, j, box);
 
@@ -301,17 +307,20 @@ void PairGranHookeCohesive::init_style()
 void PairGranHookeCohesive::check_pair_modify()
 {
   if (tail_flag)
-    error->all(FLERR, "Pair gran/hooke/cohesive: pair_modify tail yes is not supported: "
+    error->all(FLERR,
+               "Pair gran/hooke/cohesive: pair_modify tail yes is not supported: "
                "a contact force has no long-range tail");
   if (offset_flag && comm->me == 0)
-    error->warning(FLERR, "Pair gran/hooke/cohesive: pair_modify shift yes changes nothing: the "
+    error->warning(FLERR,
+                   "Pair gran/hooke/cohesive: pair_modify shift yes changes nothing: the "
                    "energy is zero at the cutoff already");
   if (mix_flag == GEOMETRIC) return;
   const int ntypes = atom->ntypes;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i + 1; j <= ntypes; j++)
       if (!setflag[i][j] && setflag[i][i] && setflag[j][j])
-        error->all(FLERR, "Pair gran/hooke/cohesive: pair_modify mix {} is not supported (only "
+        error->all(FLERR,
+                   "Pair gran/hooke/cohesive: pair_modify mix {} is not supported (only "
                    "geometric): set types {} {} with pair_coeff",
                    mix_flag == ARITHMETIC ? "arithmetic" : "sixthpower", i, j);
 }
@@ -338,7 +347,8 @@ double PairGranHookeCohesive::init_one(int i, int j)
     cut = MAX(cut, cutoff_min);
     cutinit[i][j] = cutinit[j][i] = cut;
   } else if (cut > cutinit[i][j] * (1.0 + 1.0e-12)) {
-    error->all(FLERR, "Pair gran/hooke/cohesive: range {} of types {} {} (set by fix adapt) "
+    error->all(FLERR,
+               "Pair gran/hooke/cohesive: range {} of types {} {} (set by fix adapt) "
                "reaches beyond the cutoff {} the neighbor lists were built for: set "
                "pair_style gran/hooke/cohesive cutoff {} or more",
                coeffs[RANGE][i][j], i, j, cutinit[i][j], cut);
@@ -382,8 +392,8 @@ void PairGranHookeCohesive::mix(int i, int j)
     value[k] = c[i][j];
   }
   const int np1 = atom->ntypes + 1;
-  params[i * np1 + j] = params[j * np1 + i] = {value[KN], value[GAMMAN], value[RANGE],
-                                               value[GAMMAS], value[MU]};
+  params[i * np1 + j] =
+      params[j * np1 + i] = {value[KN], value[GAMMAN], value[RANGE], value[GAMMAS], value[MU]};
 }
 
 /* ----------------------------------------------------------------------
@@ -403,12 +413,14 @@ void PairGranHookeCohesive::update_terms()
   }
 
   if (friction_on && (!atom->omega_flag || !atom->torque_flag))
-    error->all(FLERR, "Pair gran/hooke/cohesive with shear friction (gammas and mu) requires "
+    error->all(FLERR,
+               "Pair gran/hooke/cohesive with shear friction (gammas and mu) requires "
                "per-atom omega and torque (atom_style sphere)");
   if ((dashpot_on || friction_on) && !comm->ghost_velocity)
-    error->all(FLERR, "Pair gran/hooke/cohesive with gamman or gammas requires ghost atoms to "
+    error->all(FLERR,
+               "Pair gran/hooke/cohesive with gamman or gammas requires ghost atoms to "
                "store velocities: use comm_modify vel yes");
-  select_kernels();
+  bind_kernels();
   if (sized) update_growth();
   terms_stale = 0;
 }
@@ -474,19 +486,23 @@ void PairGranHookeCohesive::check_timestep()
         }
     }
   if (worst > DT_WARN)
-    error->warning(FLERR, "Pair gran/hooke/cohesive: timestep {} is {:.3g} of the shortest contact "
-                   "period {:.4g} (types {} {}, kn {}, lightest mass {}); keep it below {} of the "
-                   "period for accuracy (a lone pair turns unstable at 1/pi, a dense packing near 0.18)",
-                   dt, worst, period, wi, wj, kn[wi][wj], MIN(minmass[wi], minmass[wj]), DT_WARN);
+    error->warning(
+        FLERR,
+        "Pair gran/hooke/cohesive: timestep {} is {:.3g} of the shortest contact "
+        "period {:.4g} (types {} {}, kn {}, lightest mass {}); keep it below {} of the "
+        "period for accuracy (a lone pair turns unstable at 1/pi, a dense packing near 0.18)",
+        dt, worst, period, wi, wj, kn[wi][wj], MIN(minmass[wi], minmass[wj]), DT_WARN);
   for (const auto &r : relax)
     if (r.worst > 1.0)
-      error->warning(FLERR, "Pair gran/hooke/cohesive: timestep {} exceeds the relaxation time "
-                     "m_eff/{} = {:.4g} of types {} {}: the {} is integrated unstably", dt, r.name,
-                     r.time, r.i, r.j, r.gamma == coeffs[GAMMAN] ? "dashpot" : "shear friction");
+      error->warning(FLERR,
+                     "Pair gran/hooke/cohesive: timestep {} exceeds the relaxation time "
+                     "m_eff/{} = {:.4g} of types {} {}: the {} is integrated unstably",
+                     dt, r.name, r.time, r.i, r.j,
+                     r.gamma == coeffs[GAMMAN] ? "dashpot" : "shear friction");
 }
 
 // the kernel for the terms in use and the dimension (2D: the planar kernel)
-void PairGranHookeCohesive::select_kernels()
+void PairGranHookeCohesive::bind_kernels()
 {
   // one set of coefficients for every type pair this style handles (kn > 0): the packed
   // kernel then broadcasts it instead of looking it up per pair
@@ -503,7 +519,7 @@ void PairGranHookeCohesive::select_kernels()
           p.gammas == q.gammas && p.mu == q.mu;
     }
   if (!same) uniform = -1;
-  fill_kernels<PlainSink>(kernel);
+  kernel_table<PlainSink>(kernel);
 }
 
 int PairGranHookeCohesive::kernel_index() const
@@ -518,8 +534,12 @@ void PairGranHookeCohesive::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   if (terms_stale) update_terms();
   for (int k = 0; k < NSTATS; k++) pvector[k] = 0.0;
-  const Rows rows{0, list->inum, (GranCohesive::Vec3 *) atom->f[0],
-                  friction_on ? (GranCohesive::Vec3 *) atom->torque[0] : nullptr, batch, pvector};
+  const Rows rows{0,
+                  list->inum,
+                  (GranCohesive::Vec3 *) atom->f[0],
+                  friction_on ? (GranCohesive::Vec3 *) atom->torque[0] : nullptr,
+                  batch,
+                  pvector};
   PlainSink sink{*this};
   (this->*kernel[kernel_index()])(rows, sink);
   if (vflag_fdotr) virial_fdotr_compute();
@@ -628,7 +648,7 @@ void PairGranHookeCohesive::report_pending(bool with_maxoverlap)
 /* ----------------------------------------------------------------------
    one pair for compute pair/local and compute group/group:
    fforce * del is the normal force on i; svector holds
-   Fn, Ft_x, Ft_y, Ft_z, delta
+   Fn, Ft_x, Ft_y, Ft_z, the gap
 ------------------------------------------------------------------------- */
 
 double PairGranHookeCohesive::single(int i, int j, int itype, int jtype, double rsq,
@@ -731,13 +751,13 @@ std::string PairGranHookeCohesive::keyword_line(int i, int j) const
 
 void PairGranHookeCohesive::write_data(FILE *fp)
 {
-  for (int i = 1; i <= atom->ntypes; i++) fmt::print(fp, "{}{}\n", i, keyword_line(i, i));
+  for (int i = 1; i <= atom->ntypes; i++) utils::print(fp, "{}{}\n", i, keyword_line(i, i));
 }
 
 void PairGranHookeCohesive::write_data_all(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) fmt::print(fp, "{} {}{}\n", i, j, keyword_line(i, j));
+    for (int j = i; j <= atom->ntypes; j++) utils::print(fp, "{} {}{}\n", i, j, keyword_line(i, j));
 }
 
 /* ---------------------------------------------------------------------- */

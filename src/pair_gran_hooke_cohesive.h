@@ -53,31 +53,31 @@ class PairGranHookeCohesive : public Pair {
  protected:
   // user coefficients per type pair and keyword, as given or mixed; 0 means "term off"
   double **coeffs[NKEYS];
-  double *maxrad;             // largest radius of each type, present or to be inserted
-  double *minmass;            // smallest mass of each type, sets the contact period
-  double *growth;             // how far a radius of each type may grow within the cutoff
-  double **cutinit;           // cutoff of each type pair the neighbor lists were sized for
-  double maxrange;            // largest range of any type pair, at init (radii2cut)
-  double *typerange;          // largest range of each type with any type, at init (atom2cut)
-  int *handled;               // 1 for a type this style has a type pair for (not all under hybrid)
-  double cutoff_min;          // pair_style cutoff: the smallest cutoff of every type pair
-  double overlap_warn;        // warn once when an overlap exceeds this fraction of R_i + R_j
+  double *maxrad;         // largest radius of each type, present or to be inserted
+  double *minmass;        // smallest mass of each type, sets the contact period
+  double *growth;         // how far a radius of each type may grow within the cutoff
+  double **cutinit;       // cutoff of each type pair the neighbor lists were sized for
+  double maxrange;        // largest range of any type pair, at init (radii2cut)
+  double *typerange;      // largest range of each type with any type, at init (atom2cut)
+  int *handled;           // 1 for a type this style has a type pair for (not all under hybrid)
+  double cutoff_min;      // pair_style cutoff: the smallest cutoff of every type pair
+  double overlap_warn;    // warn once when an overlap exceeds this fraction of R_i + R_j
   int overlap_warned;
-  int sized;                  // cutinit is this run's: fix adapt may not outgrow it
-  int terms_stale;            // coefficients changed (fix adapt): choose terms and kernel anew
+  int sized;          // cutinit is this run's: fix adapt may not outgrow it
+  int terms_stale;    // coefficients changed (fix adapt): choose terms and kernel anew
 
   // a warning or error found on this rank, written by rank 0 at the next check point
   std::string pending_warning, pending_error;
 
-  Param *params;              // (ntypes+1)^2 packed copy of the coefficients
+  Param *params;                              // (ntypes+1)^2 packed copy of the coefficients
   int dashpot_on, attract_on, friction_on;    // terms simulated in this run
-  int special_on;             // special bonds may scale or exclude pairs
+  int special_on;                             // special bonds may scale or exclude pairs
 
-  struct PlainSink;            // tallies energy and virial through Pair
+  struct PlainSink;    // tallies energy and virial through Pair
   template <class Sink> using Kernel = void (PairGranHookeCohesive::*)(const Rows &, Sink &);
   Kernel<PlainSink> kernel[8];    // for the active terms; index: kernel_index()
   PairBatch *batch;               // reused from step to step
-  int uniform;                // index in params of the coefficients of every type pair, or -1
+  int uniform;                    // index in params of the coefficients of every type pair, or -1
 
   void allocate();
   std::string keyword_line(int, int) const;    // " kn ... mu ..." of type pair i, j
@@ -85,7 +85,7 @@ class PairGranHookeCohesive : public Pair {
   void check_pair_modify();
   void update_terms();
   void check_timestep();
-  virtual void select_kernels();
+  virtual void bind_kernels();
   int kernel_index() const;
   void update_growth();
   void check_radii();
@@ -101,9 +101,10 @@ class PairGranHookeCohesive : public Pair {
             int SPECIAL, class Sink>
   void scalar_rows(const Rows &, Sink &);
   template <int DASHPOT, int ATTRACT, int PLANAR, int NEWTON_PAIR> void packed_rows(const Rows &);
-  template <class Sink> void fill_kernels(Kernel<Sink> *);
+  template <class Sink> void kernel_table(Kernel<Sink> *);
+  template <int PLANAR, class Sink> void kernel_table_for(Kernel<Sink> *);
   template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, class Sink>
-  void set_kernels(Kernel<Sink> *);
+  void kernel_row(Kernel<Sink> *);
 };
 
 }    // namespace LAMMPS_NS

@@ -28,67 +28,67 @@
 namespace LAMMPS_NS {
 
 namespace GranCohesive {
-// pairs closer than this fraction of R_i + R_j have no defined normal
-constexpr double COINCIDENT = 1.0e-10;
+  // pairs closer than this fraction of R_i + R_j have no defined normal
+  constexpr double COINCIDENT = 1.0e-10;
 
-// the separation of atom i (at xi) from atom j and whether j is closer than reach (2D: no z)
-template <int PLANAR>
-inline bool within(const double xi[3], const Vec3 &xj, double reach, double del[3], double &rsq)
-{
-  del[0] = xi[0] - xj.x;
-  del[1] = xi[1] - xj.y;
-  del[2] = PLANAR ? 0.0 : xi[2] - xj.z;
-  rsq = del[0] * del[0] + del[1] * del[1];
-  if (!PLANAR) rsq += del[2] * del[2];
-  return rsq < reach * reach;
-}
-
-// what the pairs of atom i's row add up to, given to atom i once the row is done
-template <int FRICTION, int PLANAR> struct RowSums {
-  double f[3] = {0.0, 0.0, 0.0}, t[3] = {0.0, 0.0, 0.0};
-  void add(const double fij[3], const double ti[3])
+  // the separation of atom i (at xi) from atom j and whether j is closer than reach (2D: no z)
+  template <int PLANAR>
+  inline bool within(const double xi[3], const Vec3 &xj, double reach, double del[3], double &rsq)
   {
-    f[0] += fij[0];
-    f[1] += fij[1];
-    if (!PLANAR) f[2] += fij[2];
+    del[0] = xi[0] - xj.x;
+    del[1] = xi[1] - xj.y;
+    del[2] = PLANAR ? 0.0 : xi[2] - xj.z;
+    rsq = del[0] * del[0] + del[1] * del[1];
+    if (!PLANAR) rsq += del[2] * del[2];
+    return rsq < reach * reach;
+  }
+
+  // what the pairs of atom i's row add up to, given to atom i once the row is done
+  template <int FRICTION, int PLANAR> struct RowSums {
+    double f[3] = {0.0, 0.0, 0.0}, t[3] = {0.0, 0.0, 0.0};
+    void add(const double fij[3], const double ti[3])
+    {
+      f[0] += fij[0];
+      f[1] += fij[1];
+      if (!PLANAR) f[2] += fij[2];
+      if (FRICTION) {
+        if (!PLANAR) {
+          t[0] -= ti[0];
+          t[1] -= ti[1];
+        }
+        t[2] -= ti[2];
+      }
+    }
+    void give(Vec3 &fi, Vec3 *ti) const
+    {
+      fi.x += f[0];
+      fi.y += f[1];
+      if (!PLANAR) fi.z += f[2];
+      if (FRICTION) {
+        if (!PLANAR) {
+          ti->x += t[0];
+          ti->y += t[1];
+        }
+        ti->z += t[2];
+      }
+    }
+  };
+
+  // what a pair does to atom j: the opposite force and its own torque
+  template <int FRICTION, int PLANAR>
+  inline void push_j(Vec3 &fj, Vec3 *tj, const double fij[3], const double tji[3])
+  {
+    fj.x -= fij[0];
+    fj.y -= fij[1];
+    if (!PLANAR) fj.z -= fij[2];
     if (FRICTION) {
       if (!PLANAR) {
-        t[0] -= ti[0];
-        t[1] -= ti[1];
+        tj->x -= tji[0];
+        tj->y -= tji[1];
       }
-      t[2] -= ti[2];
+      tj->z -= tji[2];
     }
   }
-  void give(Vec3 &fi, Vec3 *ti) const
-  {
-    fi.x += f[0];
-    fi.y += f[1];
-    if (!PLANAR) fi.z += f[2];
-    if (FRICTION) {
-      if (!PLANAR) {
-        ti->x += t[0];
-        ti->y += t[1];
-      }
-      ti->z += t[2];
-    }
-  }
-};
-
-// what a pair does to atom j: the opposite force and its own torque
-template <int FRICTION, int PLANAR>
-inline void push_j(Vec3 &fj, Vec3 *tj, const double fij[3], const double tji[3])
-{
-  fj.x -= fij[0];
-  fj.y -= fij[1];
-  if (!PLANAR) fj.z -= fij[2];
-  if (FRICTION) {
-    if (!PLANAR) {
-      tj->x -= tji[0];
-      tj->y -= tji[1];
-    }
-    tj->z -= tji[2];
-  }
-}
 }    // namespace GranCohesive
 
 /* the active pairs of many rows i (structure of arrays, padded to a multiple of the lanes):
@@ -102,7 +102,7 @@ struct PairGranHookeCohesive::PairBatch {
   std::vector<double> store;
   std::vector<int> istore, jstore, rowstore;
   std::vector<const Param *> pstore;
-  double *delx, *dely, *delz, *rsq, *radi, *radj, *gap;    // inputs, and the gap
+  double *delx, *dely, *delz, *rsq, *radi, *radj, *gap;        // inputs, and the gap
   double *fx, *fy, *fz, *tix, *tiy, *tiz, *tjx, *tjy, *tjz;    // outputs
   int *i, *j, *rowend;
   const Param **p;
@@ -128,7 +128,7 @@ struct PairGranHookeCohesive::PairBatch {
     double *base = store.data();
     while (reinterpret_cast<uintptr_t>(base) & 31) base++;    // 32-byte aligned arrays
     double **const arrays[NARRAYS] = {&delx, &dely, &delz, &rsq, &radi, &radj, &gap, &fx,
-                                      &fy, &fz, &tix, &tiy, &tiz, &tjx, &tjy, &tjz};
+                                      &fy,   &fz,   &tix,  &tiy, &tiz,  &tjx,  &tjy, &tjz};
     for (int k = 0; k < NARRAYS; k++) *arrays[k] = base + (size_t) k * cap;
     i = istore.data();
     j = jstore.data();
@@ -173,63 +173,66 @@ struct PairGranHookeCohesive::PlainSink {
 
 namespace GranCohesive {
 #if GRANCOH_PACKED
-/* the contacts of the n pairs of a batch (n a multiple of the lanes of V), stored in its
+  /* the contacts of the n pairs of a batch (n a multiple of the lanes of V), stored in its
    output arrays; returns true if a pair needs the coincidence or overlap check.  UNIFORM:
    every pair has the coefficients *uni (b.p is not read).  Always inlined, so that it takes
    the instruction set of the function that calls it */
-template <class V, int DASHPOT, int FRICTION, int PLANAR, int UNIFORM>
-__attribute__((always_inline)) inline bool
-packed_lanes(PairGranHookeCohesive::PairBatch &b, int n, const Param *uni, const Vec3 *v,
-             const Vec3 *omega, double coincident2, double warn)
-{
-  const V negwarn = V::all(-warn), cf2 = V::all(coincident2), zero = V::zero();
-  V bad = zero;
-  for (int k = 0; k < n; k += V::LANES) {
-    const Param *const *const pk = b.p + k;
-    auto coeff = [&](double Param::*c) { return UNIFORM ? V::all(uni->*c) : V::gather(pk, c); };
-    const LaneCoeffs<V> c{coeff(&Param::kn), coeff(&Param::gamman), coeff(&Param::gammas),
-                          coeff(&Param::mu)};
-    const V rsq = V::load(b.rsq + k), ri = V::load(b.radi + k), rj = V::load(b.radj + k);
-    const V del[3] = {V::load(b.delx + k), V::load(b.dely + k), PLANAR ? zero : V::load(b.delz + k)};
-    V dv[3], w[3];
-    motion<V, DASHPOT, FRICTION, PLANAR>(v, omega, b.i + k, b.j + k, ri, rj, dv, w);
-    const Contact<V, DASHPOT, FRICTION, PLANAR> ct(del, rsq, ri, rj, c, dv, w);
+  template <class V, int DASHPOT, int FRICTION, int PLANAR, int UNIFORM>
+  __attribute__((always_inline)) inline bool
+  packed_lanes(PairGranHookeCohesive::PairBatch &b, int n, const Param *uni, const Vec3 *v,
+               const Vec3 *omega, double coincident2, double warn)
+  {
+    const V negwarn = V::all(-warn), cf2 = V::all(coincident2), zero = V::zero();
+    V bad = zero;
+    for (int k = 0; k < n; k += V::LANES) {
+      const Param *const *const pk = b.p + k;
+      auto coeff = [&](double Param::*c) {
+        return UNIFORM ? V::all(uni->*c) : V::gather(pk, c);
+      };
+      const LaneCoeffs<V> c{coeff(&Param::kn), coeff(&Param::gamman), coeff(&Param::gammas),
+                            coeff(&Param::mu)};
+      const V rsq = V::load(b.rsq + k), ri = V::load(b.radi + k), rj = V::load(b.radj + k);
+      const V del[3] = {V::load(b.delx + k), V::load(b.dely + k),
+                        PLANAR ? zero : V::load(b.delz + k)};
+      V dv[3], w[3];
+      motion<V, DASHPOT, FRICTION, PLANAR>(v, omega, b.i + k, b.j + k, ri, rj, dv, w);
+      const Contact<V, DASHPOT, FRICTION, PLANAR> ct(del, rsq, ri, rj, c, dv, w);
 
-    const V radsum = ri + rj;
-    bad = bad | less_eq(rsq, cf2 * radsum * radsum) | less(ct.gap, negwarn * radsum);
-    store(b.gap + k, ct.gap);
-    store(b.fx + k, ct.f[0]);
-    store(b.fy + k, ct.f[1]);
-    if (!PLANAR) store(b.fz + k, ct.f[2]);
-    if (FRICTION) {
-      store(b.tiz + k, ct.ti[2]);
-      store(b.tjz + k, ct.tj[2]);
-      if (!PLANAR) {
-        store(b.tix + k, ct.ti[0]);
-        store(b.tiy + k, ct.ti[1]);
-        store(b.tjx + k, ct.tj[0]);
-        store(b.tjy + k, ct.tj[1]);
+      const V radsum = ri + rj;
+      bad = bad | less_eq(rsq, cf2 * radsum * radsum) | less(ct.gap, negwarn * radsum);
+      store(b.gap + k, ct.gap);
+      store(b.fx + k, ct.f[0]);
+      store(b.fy + k, ct.f[1]);
+      if (!PLANAR) store(b.fz + k, ct.f[2]);
+      if (FRICTION) {
+        store(b.tiz + k, ct.ti[2]);
+        store(b.tjz + k, ct.tj[2]);
+        if (!PLANAR) {
+          store(b.tix + k, ct.ti[0]);
+          store(b.tiy + k, ct.ti[1]);
+          store(b.tjx + k, ct.tj[0]);
+          store(b.tjy + k, ct.tj[1]);
+        }
       }
     }
+    return any(bad);
   }
-  return any(bad);
-}
 
-template <int DASHPOT, int FRICTION, int PLANAR, int UNIFORM>
-bool packed_sse2(PairGranHookeCohesive::PairBatch &b, int n, const Param *uni, const Vec3 *v,
-                 const Vec3 *omega, double coincident2, double warn)
-{
-  return packed_lanes<P2, DASHPOT, FRICTION, PLANAR, UNIFORM>(b, n, uni, v, omega, coincident2,
-                                                              warn);
-}
+  template <int DASHPOT, int FRICTION, int PLANAR, int UNIFORM>
+  bool packed_sse2(PairGranHookeCohesive::PairBatch &b, int n, const Param *uni, const Vec3 *v,
+                   const Vec3 *omega, double coincident2, double warn)
+  {
+    return packed_lanes<P2, DASHPOT, FRICTION, PLANAR, UNIFORM>(b, n, uni, v, omega, coincident2,
+                                                                warn);
+  }
 
-template <int DASHPOT, int FRICTION, int PLANAR, int UNIFORM>
-GRANCOH_AVX bool packed_avx(PairGranHookeCohesive::PairBatch &b, int n, const Param *uni,
-                            const Vec3 *v, const Vec3 *omega, double coincident2, double warn)
-{
-  return packed_lanes<P4, DASHPOT, FRICTION, PLANAR, UNIFORM>(b, n, uni, v, omega, coincident2,
-                                                              warn);
-}
+  template <int DASHPOT, int FRICTION, int PLANAR, int UNIFORM>
+  GRANCOH_AVX bool packed_avx(PairGranHookeCohesive::PairBatch &b, int n, const Param *uni,
+                              const Vec3 *v, const Vec3 *omega, double coincident2, double warn)
+  {
+    return packed_lanes<P4, DASHPOT, FRICTION, PLANAR, UNIFORM>(b, n, uni, v, omega, coincident2,
+                                                                warn);
+  }
 #endif
 }    // namespace GranCohesive
 
@@ -298,8 +301,8 @@ void PairGranHookeCohesive::scalar_rows(const Rows &rows, Sink &sink)
       const S d[3] = {{del[0]}, {del[1]}, {del[2]}}, ri{radi}, rj{radj};
       S dv[3], w[3];
       motion<S, DASHPOT, FRICTION, PLANAR>(v, omega, &i, &j, ri, rj, dv, w);
-      const Contact<S, DASHPOT, FRICTION, PLANAR> c(d, {rsq}, ri, rj,
-                                                    {{p.kn}, {p.gamman}, {p.gammas}, {p.mu}}, dv, w);
+      const Contact<S, DASHPOT, FRICTION, PLANAR> c(
+          d, {rsq}, ri, rj, {{p.kn}, {p.gamman}, {p.gammas}, {p.mu}}, dv, w);
       const double gap = c.gap.m;
       if (gap < -warn * radsum) record_overlap(i, j, gap, radsum);
       double fij[3] = {c.f[0].m, c.f[1].m, c.f[2].m};
@@ -315,11 +318,12 @@ void PairGranHookeCohesive::scalar_rows(const Rows &rows, Sink &sink)
       if (jown) push_j<FRICTION, PLANAR>(rows.f[j], FRICTION ? &rows.torque[j] : nullptr, fij, tj);
 
       if (EVFLAG) {
-        const double evdwl =
-            eflag_either ? factor * 0.5 * p.kn * (gap * gap - p.range * p.range) : 0.0;
+        const double evdwl = eflag_either ? factor * 0.5 * p.kn * (gap * gap - p.range * p.range)
+                                          : 0.0;
         sink.tally(i, j, nlocal, NEWTON_PAIR, evdwl, fij, del);
         if (stats) {
-          const double share = jown ? factor : 0.5 * factor;    // a pair shared with another rank counts half
+          const double share =
+              jown ? factor : 0.5 * factor;    // a pair shared with another rank counts half
           rows.stats[NPAIRS] += jown ? 1.0 : 0.5;
           if (gap > 0.0) rows.stats[NATTRACT] += jown ? 1.0 : 0.5;
           rows.stats[MAXOVERLAP] = fmax(rows.stats[MAXOVERLAP], -gap);
@@ -346,7 +350,7 @@ void PairGranHookeCohesive::packed_rows(const Rows &rows)
   const int nlocal = atom->nlocal, np1 = atom->ntypes + 1;
   const double warn = overlap_warn, coincident2 = COINCIDENT * COINCIDENT;
   const bool avx = have_avx();
-  const Param *const uni = uniform >= 0 ? params + uniform : nullptr;    // see select_kernels()
+  const Param *const uni = uniform >= 0 ? params + uniform : nullptr;    // see bind_kernels()
 
   // room for a full batch plus the longest possible row: the arrays stay put during the step
   PairBatch &b = *rows.batch;
@@ -357,11 +361,13 @@ void PairGranHookeCohesive::packed_rows(const Rows &rows)
   auto flush = [&]() {
     bool check;
     if (avx)
-      check = uni ? packed_avx<DASHPOT, 1, PLANAR, 1>(b, b.pad(n, 4), uni, v, omega, coincident2, warn)
-                  : packed_avx<DASHPOT, 1, PLANAR, 0>(b, b.pad(n, 4), uni, v, omega, coincident2, warn);
+      check = uni
+          ? packed_avx<DASHPOT, 1, PLANAR, 1>(b, b.pad(n, 4), uni, v, omega, coincident2, warn)
+          : packed_avx<DASHPOT, 1, PLANAR, 0>(b, b.pad(n, 4), uni, v, omega, coincident2, warn);
     else
-      check = uni ? packed_sse2<DASHPOT, 1, PLANAR, 1>(b, b.pad(n, 2), uni, v, omega, coincident2, warn)
-                  : packed_sse2<DASHPOT, 1, PLANAR, 0>(b, b.pad(n, 2), uni, v, omega, coincident2, warn);
+      check = uni
+          ? packed_sse2<DASHPOT, 1, PLANAR, 1>(b, b.pad(n, 2), uni, v, omega, coincident2, warn)
+          : packed_sse2<DASHPOT, 1, PLANAR, 0>(b, b.pad(n, 2), uni, v, omega, coincident2, warn);
     int k = 0;
     for (int row = 0; row < nrows; row++) {
       const int i = b.i[k];
@@ -424,7 +430,7 @@ void PairGranHookeCohesive::packed_rows(const Rows &rows)
 /* ---------------------------------------------------------------------- */
 
 template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, class Sink>
-void PairGranHookeCohesive::set_kernels(Kernel<Sink> *table)
+void PairGranHookeCohesive::kernel_row(Kernel<Sink> *table)
 {
   using P = PairGranHookeCohesive;
   table[0] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 0, 0, Sink>;
@@ -438,31 +444,41 @@ void PairGranHookeCohesive::set_kernels(Kernel<Sink> *table)
 }
 
 // the kernels for the terms in use and the dimension (2D: the planar kernels)
-template <class Sink> void PairGranHookeCohesive::fill_kernels(Kernel<Sink> *table)
+template <class Sink> void PairGranHookeCohesive::kernel_table(Kernel<Sink> *table)
 {
-  const int terms = dashpot_on * 4 + attract_on * 2 + friction_on;
-  if (domain->dimension == 2) {
-    switch (terms) {
-      case 0: set_kernels<0, 0, 0, 1>(table); break;
-      case 1: set_kernels<0, 0, 1, 1>(table); break;
-      case 2: set_kernels<0, 1, 0, 1>(table); break;
-      case 3: set_kernels<0, 1, 1, 1>(table); break;
-      case 4: set_kernels<1, 0, 0, 1>(table); break;
-      case 5: set_kernels<1, 0, 1, 1>(table); break;
-      case 6: set_kernels<1, 1, 0, 1>(table); break;
-      default: set_kernels<1, 1, 1, 1>(table); break;
-    }
-  } else {
-    switch (terms) {
-      case 0: set_kernels<0, 0, 0, 0>(table); break;
-      case 1: set_kernels<0, 0, 1, 0>(table); break;
-      case 2: set_kernels<0, 1, 0, 0>(table); break;
-      case 3: set_kernels<0, 1, 1, 0>(table); break;
-      case 4: set_kernels<1, 0, 0, 0>(table); break;
-      case 5: set_kernels<1, 0, 1, 0>(table); break;
-      case 6: set_kernels<1, 1, 0, 0>(table); break;
-      default: set_kernels<1, 1, 1, 0>(table); break;
-    }
+  if (domain->dimension == 2)
+    kernel_table_for<1>(table);
+  else
+    kernel_table_for<0>(table);
+}
+
+template <int PLANAR, class Sink> void PairGranHookeCohesive::kernel_table_for(Kernel<Sink> *table)
+{
+  switch (dashpot_on * 4 + attract_on * 2 + friction_on) {
+    case 0:
+      kernel_row<0, 0, 0, PLANAR>(table);
+      break;
+    case 1:
+      kernel_row<0, 0, 1, PLANAR>(table);
+      break;
+    case 2:
+      kernel_row<0, 1, 0, PLANAR>(table);
+      break;
+    case 3:
+      kernel_row<0, 1, 1, PLANAR>(table);
+      break;
+    case 4:
+      kernel_row<1, 0, 0, PLANAR>(table);
+      break;
+    case 5:
+      kernel_row<1, 0, 1, PLANAR>(table);
+      break;
+    case 6:
+      kernel_row<1, 1, 0, PLANAR>(table);
+      break;
+    default:
+      kernel_row<1, 1, 1, PLANAR>(table);
+      break;
   }
 }
 

@@ -13,35 +13,35 @@
 namespace LAMMPS_NS {
 namespace GranCohesive {
 
-// the coefficients of the pairs in the lanes
-template <class V> struct LaneCoeffs {
-  V kn, gamman, gammas, mu;
-};
+  // the coefficients of the pairs in the lanes
+  template <class V> struct LaneCoeffs {
+    V kn, gamman, gammas, mu;
+  };
 
-/* the relative motion of the pairs (i[l], j[l]) in the lanes: dv = v_i - v_j and
+  /* the relative motion of the pairs (i[l], j[l]) in the lanes: dv = v_i - v_j and
    w = R_i w_i + R_j w_j; in 2D (PLANAR) LAMMPS keeps v_z, w_x, w_y at zero and they are
    left out (exact zeros, so the result is the 3D one bit for bit) */
-template <class V, int DASHPOT, int FRICTION, int PLANAR>
-__attribute__((always_inline)) inline void motion(const Vec3 *v, const Vec3 *omega, const int *i,
-                                                  const int *j, V ri, V rj, V dv[3], V w[3])
-{
-  const V zero = V::zero();
-  dv[0] = dv[1] = dv[2] = w[0] = w[1] = w[2] = zero;
-  if (DASHPOT || FRICTION) {
-    dv[0] = V::gather(v, i, &Vec3::x) - V::gather(v, j, &Vec3::x);
-    dv[1] = V::gather(v, i, &Vec3::y) - V::gather(v, j, &Vec3::y);
-    if (!PLANAR) dv[2] = V::gather(v, i, &Vec3::z) - V::gather(v, j, &Vec3::z);
-  }
-  if (FRICTION) {
-    if (!PLANAR) {
-      w[0] = ri * V::gather(omega, i, &Vec3::x) + rj * V::gather(omega, j, &Vec3::x);
-      w[1] = ri * V::gather(omega, i, &Vec3::y) + rj * V::gather(omega, j, &Vec3::y);
+  template <class V, int DASHPOT, int FRICTION, int PLANAR>
+  __attribute__((always_inline)) inline void motion(const Vec3 *v, const Vec3 *omega, const int *i,
+                                                    const int *j, V ri, V rj, V dv[3], V w[3])
+  {
+    const V zero = V::zero();
+    dv[0] = dv[1] = dv[2] = w[0] = w[1] = w[2] = zero;
+    if (DASHPOT || FRICTION) {
+      dv[0] = V::gather(v, i, &Vec3::x) - V::gather(v, j, &Vec3::x);
+      dv[1] = V::gather(v, i, &Vec3::y) - V::gather(v, j, &Vec3::y);
+      if (!PLANAR) dv[2] = V::gather(v, i, &Vec3::z) - V::gather(v, j, &Vec3::z);
     }
-    w[2] = ri * V::gather(omega, i, &Vec3::z) + rj * V::gather(omega, j, &Vec3::z);
+    if (FRICTION) {
+      if (!PLANAR) {
+        w[0] = ri * V::gather(omega, i, &Vec3::x) + rj * V::gather(omega, j, &Vec3::x);
+        w[1] = ri * V::gather(omega, i, &Vec3::y) + rj * V::gather(omega, j, &Vec3::y);
+      }
+      w[2] = ri * V::gather(omega, i, &Vec3::z) + rj * V::gather(omega, j, &Vec3::z);
+    }
   }
-}
 
-/* the contact of the pairs in the lanes, from the separation del = x_i - x_j (rsq its
+  /* the contact of the pairs in the lanes, from the separation del = x_i - x_j (rsq its
    square), the radii, the coefficients and the relative motion:
      fn     normal force (positive pushes i away from j), ft the shear force
      f      force on i (on j: -f)
@@ -50,73 +50,73 @@ __attribute__((always_inline)) inline void motion(const Vec3 *v, const Vec3 *ome
      pdash, pfric  power dissipated by the dashpot and by the shear friction
    Terms that are off (DASHPOT, FRICTION) are not computed; in 2D (PLANAR) the z parts and
    the x, y torques are exact zeros and are left out. */
-template <class V, int DASHPOT, int FRICTION, int PLANAR> struct Contact {
-  V gap, fn, ft[3], f[3], ti[3], tj[3], pdash, pfric;
+  template <class V, int DASHPOT, int FRICTION, int PLANAR> struct Contact {
+    V gap, fn, ft[3], f[3], ti[3], tj[3], pdash, pfric;
 
-  __attribute__((always_inline)) inline Contact(const V del[3], V rsq, V ri, V rj,
-                                                const LaneCoeffs<V> &c, const V dv[3],
-                                                const V w[3])
-  {
-    const V zero = V::zero(), one = V::all(1.0), half = V::all(0.5);
-    const V r = sqrt(rsq);
-    const V rinv = one / r;
-    const V n0 = del[0] * rinv, n1 = del[1] * rinv, n2 = PLANAR ? zero : del[2] * rinv;
-    gap = r - (ri + rj);
+    __attribute__((always_inline)) inline Contact(const V del[3], V rsq, V ri, V rj,
+                                                  const LaneCoeffs<V> &c, const V dv[3],
+                                                  const V w[3])
+    {
+      const V zero = V::zero(), one = V::all(1.0), half = V::all(0.5);
+      const V r = sqrt(rsq);
+      const V rinv = one / r;
+      const V n0 = del[0] * rinv, n1 = del[1] * rinv, n2 = PLANAR ? zero : del[2] * rinv;
+      gap = r - (ri + rj);
 
-    fn = -c.kn * gap;
-    ft[0] = ft[1] = ft[2] = pdash = pfric = zero;
-    if (DASHPOT || FRICTION) {
-      const V vn = PLANAR ? dv[0] * n0 + dv[1] * n1 : dv[0] * n0 + dv[1] * n1 + dv[2] * n2;
-      if (DASHPOT) {
-        fn = fn - c.gamman * vn;
-        pdash = c.gamman * vn * vn;
-      }
-      if (FRICTION) {
-        // sliding velocity at the contact point: dv - vn n - w x n
-        V vt0 = zero, vt1 = zero, vt2 = zero, vtsq = zero;
-        if (PLANAR) {
-          vt0 = dv[0] - vn * n0 + w[2] * n1;
-          vt1 = dv[1] - vn * n1 - w[2] * n0;
-          vtsq = vt0 * vt0 + vt1 * vt1;
-        } else {
-          vt0 = dv[0] - vn * n0 - (w[1] * n2 - w[2] * n1);
-          vt1 = dv[1] - vn * n1 - (w[2] * n0 - w[0] * n2);
-          vt2 = dv[2] - vn * n2 - (w[0] * n1 - w[1] * n0);
-          vtsq = vt0 * vt0 + vt1 * vt1 + vt2 * vt2;
+      fn = -c.kn * gap;
+      ft[0] = ft[1] = ft[2] = pdash = pfric = zero;
+      if (DASHPOT || FRICTION) {
+        const V vn = PLANAR ? dv[0] * n0 + dv[1] * n1 : dv[0] * n0 + dv[1] * n1 + dv[2] * n2;
+        if (DASHPOT) {
+          fn = fn - c.gamman * vn;
+          pdash = c.gamman * vn * vn;
         }
-        const V slide = less(zero, vtsq);
-        const V vt = sqrt(vtsq);
-        const V fmag = min(c.mu * fabs(fn), c.gammas * vt);
-        // a pair that does not slide divides by 1 and is then zeroed: no shear force
-        const V scale = -fmag / select(slide, vt, one);
-        ft[0] = slide & (scale * vt0);
-        ft[1] = slide & (scale * vt1);
-        if (!PLANAR) ft[2] = slide & (scale * vt2);
-        pfric = fmag * vt;
+        if (FRICTION) {
+          // sliding velocity at the contact point: dv - vn n - w x n
+          V vt0 = zero, vt1 = zero, vt2 = zero, vtsq = zero;
+          if (PLANAR) {
+            vt0 = dv[0] - vn * n0 + w[2] * n1;
+            vt1 = dv[1] - vn * n1 - w[2] * n0;
+            vtsq = vt0 * vt0 + vt1 * vt1;
+          } else {
+            vt0 = dv[0] - vn * n0 - (w[1] * n2 - w[2] * n1);
+            vt1 = dv[1] - vn * n1 - (w[2] * n0 - w[0] * n2);
+            vt2 = dv[2] - vn * n2 - (w[0] * n1 - w[1] * n0);
+            vtsq = vt0 * vt0 + vt1 * vt1 + vt2 * vt2;
+          }
+          const V slide = less(zero, vtsq);
+          const V vt = sqrt(vtsq);
+          const V fmag = min(c.mu * fabs(fn), c.gammas * vt);
+          // a pair that does not slide divides by 1 and is then zeroed: no shear force
+          const V scale = -fmag / select(slide, vt, one);
+          ft[0] = slide & (scale * vt0);
+          ft[1] = slide & (scale * vt1);
+          if (!PLANAR) ft[2] = slide & (scale * vt2);
+          pfric = fmag * vt;
+        }
       }
-    }
-    f[0] = fn * n0 + ft[0];
-    f[1] = fn * n1 + ft[1];
-    f[2] = PLANAR ? zero : fn * n2 + ft[2];
+      f[0] = fn * n0 + ft[0];
+      f[1] = fn * n1 + ft[1];
+      f[2] = PLANAR ? zero : fn * n2 + ft[2];
 
-    // torques about the middle of the overlap or gap: -(R + gap/2) n x F_t on i and on j
-    ti[0] = ti[1] = ti[2] = tj[0] = tj[1] = tj[2] = zero;
-    if (FRICTION) {
-      const V li = ri + half * gap, lj = rj + half * gap;
-      const V cz = n0 * ft[1] - n1 * ft[0];
-      ti[2] = li * cz;
-      tj[2] = lj * cz;
-      if (!PLANAR) {
-        const V cx = n1 * ft[2] - n2 * ft[1];
-        const V cy = n2 * ft[0] - n0 * ft[2];
-        ti[0] = li * cx;
-        ti[1] = li * cy;
-        tj[0] = lj * cx;
-        tj[1] = lj * cy;
+      // torques about the middle of the overlap or gap: -(R + gap/2) n x F_t on i and on j
+      ti[0] = ti[1] = ti[2] = tj[0] = tj[1] = tj[2] = zero;
+      if (FRICTION) {
+        const V li = ri + half * gap, lj = rj + half * gap;
+        const V cz = n0 * ft[1] - n1 * ft[0];
+        ti[2] = li * cz;
+        tj[2] = lj * cz;
+        if (!PLANAR) {
+          const V cx = n1 * ft[2] - n2 * ft[1];
+          const V cy = n2 * ft[0] - n0 * ft[2];
+          ti[0] = li * cx;
+          ti[1] = li * cy;
+          tj[0] = lj * cx;
+          tj[1] = lj * cy;
+        }
       }
     }
-  }
-};
+  };
 
 }    // namespace GranCohesive
 }    // namespace LAMMPS_NS

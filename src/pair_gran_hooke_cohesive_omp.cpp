@@ -29,8 +29,8 @@ struct PairGranHookeCohesiveOMP::ThreadSink {
   void tally(int i, int j, int nlocal, int newton, double evdwl, const double fij[3],
              const double del[3])
   {
-    pair.ev_tally_xyz_thr(&pair, i, j, nlocal, newton, evdwl, 0.0, fij[0], fij[1], fij[2],
-                          del[0], del[1], del[2], thr);
+    pair.ev_tally_xyz_thr(&pair, i, j, nlocal, newton, evdwl, 0.0, fij[0], fij[1], fij[2], del[0],
+                          del[1], del[2], thr);
   }
 };
 
@@ -51,10 +51,10 @@ PairGranHookeCohesiveOMP::~PairGranHookeCohesiveOMP()
 
 /* ---------------------------------------------------------------------- */
 
-void PairGranHookeCohesiveOMP::select_kernels()
+void PairGranHookeCohesiveOMP::bind_kernels()
 {
-  PairGranHookeCohesive::select_kernels();
-  fill_kernels<ThreadSink>(thread_kernel);
+  PairGranHookeCohesive::bind_kernels();
+  kernel_table<ThreadSink>(thread_kernel);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -81,9 +81,12 @@ void PairGranHookeCohesiveOMP::compute(int eflag, int vflag)
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
 
-    const Rows rows{ifrom, ito, (GranCohesive::Vec3 *) thr->get_f()[0],
+    const Rows rows{ifrom,
+                    ito,
+                    (GranCohesive::Vec3 *) thr->get_f()[0],
                     friction_on ? (GranCohesive::Vec3 *) thr->get_torque()[0] : nullptr,
-                    thread_batch[tid], &thread_stats[(size_t) tid * NSTATS]};
+                    thread_batch[tid],
+                    &thread_stats[(size_t) tid * NSTATS]};
     ThreadSink sink{*this, thr};
     (this->*thread_kernel[index])(rows, sink);
 

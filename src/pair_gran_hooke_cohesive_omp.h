@@ -32,7 +32,7 @@ class PairGranHookeCohesiveOMP : public PairGranHookeCohesive, public ThrOMP {
   std::vector<PairBatch *> thread_batch;    // one per thread, reused from step to step
   std::vector<double> thread_stats;         // NSTATS sums per thread
 
-  void select_kernels() override;
+  void bind_kernels() override;
 };
 
 }    // namespace LAMMPS_NS

@@ -29,7 +29,7 @@ TEST(BadInput, EachMistakeNamesKeywordAndValue)
       {"pair_coeff * * kn abc", "kn value abc is not a number"},
       {"pair_coeff * * kn 1e3 range 1x", "range value 1x is not a number"},
       {"pair_coeff * * kn 1e3 gammax 3", "unknown pair_coeff keyword gammax"},
-      {"pair_coeff * * kn 1e3 gammas", "keyword gammas needs a value"},
+      {"pair_coeff * * kn 1e3 gammas", "Illegal pair_coeff gammas command: missing argument"},
       {"pair_coeff * * kn 1e3 gamman nan", "gamman value nan is not a number"},
       {"pair_coeff * * kn inf", "kn"},
   };
@@ -47,7 +47,7 @@ TEST(BadInput, PairStyleSettings)
   Lammps L;
   pair_setup(L);
   EXPECT_NE(L.error_of("pair_style gran/hooke/cohesive bogus").find("unknown pair_style keyword bogus"), std::string::npos);
-  EXPECT_NE(L.error_of("pair_style gran/hooke/cohesive overlap/warn").find("overlap/warn needs a value"),
+  EXPECT_NE(L.error_of("pair_style gran/hooke/cohesive overlap/warn").find("Illegal pair_style gran/hooke/cohesive overlap/warn command: missing argument"),
             std::string::npos);
   EXPECT_NE(L.error_of("pair_style gran/hooke/cohesive overlap/warn -1").find("overlap/warn must be > 0, got -1"),
             std::string::npos);
