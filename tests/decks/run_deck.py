@@ -25,9 +25,9 @@ import sys
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(TOP, "tools"))
 import lammps_run  # noqa: E402
-# the thermo parser and comparison the deck checkers share (by_step, thermo, compare) and the
-# scratch folder, under these names for the checkers that import them from here
-from lammps_run import by_step, compare, scratch, thermo, thermo_rows  # noqa: E402,F401
+# the thermo parser and comparison the deck checkers share and the scratch folder, also under
+# these names for the checkers that import them from here (tests/peer: by_step)
+from lammps_run import by_step, compare, scratch, thermo_rows  # noqa: E402,F401
 
 
 def run(deck, np, variables, workdir, log_only=False):
@@ -49,6 +49,20 @@ def grid_vars(grid):
     if len(parts) != 3:
         raise SystemExit(f"run_deck.py: grid {grid!r} is not PXxPYxPZ")
     return [["px", parts[0]], ["py", parts[1]], ["pz", parts[2]]]
+
+
+def in_ranges(values, expects):
+    """The checks --expect KEY LO HI of the scene checkers: LO <= values[KEY] <= HI for each
+    (KEY, LO, HI) of expects (a missing KEY fails).  Prints a line per check; returns the
+    failures."""
+    failures = []
+    for key, lo, hi in expects:
+        value = values.get(key, float("nan"))
+        ok = float(lo) <= value <= float(hi)
+        print(f"{'ok  ' if ok else 'FAIL'} {key} = {value:.6g}, expected in [{lo}, {hi}]")
+        if not ok:
+            failures.append(f"{key} = {value:.6g} not in [{lo}, {hi}]")
+    return failures
 
 
 def finish(failures):

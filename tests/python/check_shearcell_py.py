@@ -24,7 +24,7 @@ sys.path.insert(0, os.path.join(TOP, "tools"))
 import lammps_run  # noqa: E402
 import stickslip  # noqa: E402
 sys.path.insert(0, os.path.join(TOP, "tests", "decks"))
-from run_deck import finish, scratch  # noqa: E402
+from run_deck import finish, in_ranges, scratch  # noqa: E402
 
 SCRIPT = os.path.join(TOP, "examples", "python", "shearcell.py")
 NUMBER = r"([-+0-9.eE]+|nan)"
@@ -75,12 +75,7 @@ def main():
         png = os.path.join(work, "stress.png")
         if not os.path.isfile(png) or open(png, "rb").read(8) != b"\x89PNG\r\n\x1a\n":
             failures.append("no PNG written")
-        for key, lo, hi in args.expect:
-            value = res.get(key, math.nan)
-            ok = float(lo) <= value <= float(hi)
-            print(f"{'ok  ' if ok else 'FAIL'} {key} = {value:.6g}, expected in [{lo}, {hi}]")
-            if not ok:
-                failures.append(f"{key} = {value:.6g} not in [{lo}, {hi}]")
+        failures += in_ranges(res, args.expect)
         if args.deck_rtol is not None:
             d = stickslip.load_wall(os.path.join(work, "pyshearcell.wall.dat"))
             deck = stickslip.summary(d["time"], d["shear"], normal=d["normal"])

@@ -15,7 +15,7 @@ sys.path.insert(0, os.path.join(TOP, "tools"))
 import lammps_run  # noqa: E402
 import stickslip  # noqa: E402
 sys.path.insert(0, os.path.join(TOP, "tests", "decks"))
-from run_deck import finish  # noqa: E402
+from run_deck import finish, in_ranges  # noqa: E402
 
 
 def main():
@@ -34,14 +34,7 @@ def main():
         d = stickslip.load_wall(os.path.join(work, "cell.wall.dat"))
     res = stickslip.summary(d["time"], d["shear"], normal=d["normal"])
     print("summary:", {k: round(v, 6) if isinstance(v, float) else v for k, v in res.items()})
-    failures = []
-    for key, lo, hi in args.expect:
-        value = res[key]
-        ok = float(lo) <= value <= float(hi)
-        print(f"{'ok  ' if ok else 'FAIL'} {key} = {value:.6g}, expected in [{lo}, {hi}]")
-        if not ok:
-            failures.append(f"{key} = {value:.6g} not in [{lo}, {hi}]")
-    return finish(failures)
+    return finish(in_ranges(res, args.expect))
 
 
 if __name__ == "__main__":
