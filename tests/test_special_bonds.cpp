@@ -6,16 +6,20 @@ using namespace grancoh_test;
 
 namespace {
 
-void bonded_chain(Lammps &L, const std::string &special, const std::string &style = "cohesive")
+// atoms at the given places, the first nbonds + 1 a chain of bonds
+const std::vector<std::string> THREE = {"0 0 0", "1.9 0.1 0", "3.7 -0.2 0.1"};
+
+void bonded_chain(Lammps &L, const std::string &special, const std::string &style = "cohesive",
+                  const std::vector<std::string> &places = THREE, int nbonds = 1)
 {
   L.cmds({"units lj", "atom_style hybrid sphere bond", "atom_modify map array", "dimension 3",
           "boundary f f f", "comm_modify vel yes",
           "region box block -10 10 -10 10 -10 10",
           "create_box 1 box bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 4"});
-  for (const char *x : {"0 0 0", "1.9 0.1 0", "3.7 -0.2 0.1"})
-    L.cmd(std::string("create_atoms 1 single ") + x + " units box");
-  L.cmds({"set atom * diameter 2.0", "set atom * mass 1.0", "bond_style zero", "bond_coeff 1",
-          special, "create_bonds single/bond 1 1 2"});
+  for (const std::string &x : places) L.cmd("create_atoms 1 single " + x + " units box");
+  L.cmds({"set atom * diameter 2.0", "set atom * mass 1.0", "bond_style zero", "bond_coeff 1", special});
+  for (int k = 1; k <= nbonds; k++)
+    L.cmd("create_bonds single/bond 1 " + std::to_string(k) + " " + std::to_string(k + 1));
   set_motion(L, 1, {0.5, 0.2, -0.1}, {0.3, -0.2, 2.0});
   set_motion(L, 2, {-0.4, 0.1, 0.0}, {0.0, 0.5, -1.0});
   set_motion(L, 3, {0.0, -0.3, 0.2}, {1.0, 0.0, 0.0});
@@ -33,12 +37,13 @@ struct Chain {
   std::vector<Vec> f, t;
 };
 
-Chain chain_with(const std::string &special, const std::string &style = "cohesive")
+Chain chain_with(const std::string &special, const std::string &style = "cohesive",
+                 const std::vector<std::string> &places = THREE, int nbonds = 1)
 {
   Lammps L;
-  bonded_chain(L, special, style);
+  bonded_chain(L, special, style, places, nbonds);
   Chain c;
-  for (int tag = 1; tag <= 3; tag++) {
+  for (int tag = 1; tag <= static_cast<int>(places.size()); tag++) {
     c.f.push_back(L.force(tag));
     c.t.push_back(L.torque(tag));
   }
@@ -75,6 +80,18 @@ TEST(SpecialBonds, ScaleOrExcludeTheBondedPair)
       expect_near(ours.t[k], granular.t[k], 1e-10, c.special + ": against granular, torque on " + std::to_string(k + 1));
     }
   }
+}
+
+// a bent chain 1-2-3-4 whose ends touch: the 1-4 factor alone scales the contact of atoms 1, 4
+TEST(SpecialBonds, OneFourFactorAlone)
+{
+  const std::vector<std::string> square = {"0 0 0", "1.9 0 0", "1.9 1.9 0", "0 1.9 0"};
+  const Chain full = chain_with("special_bonds lj 1 1 1 coul 1 1 1", "cohesive", square, 3);
+  const Chain off = chain_with("special_bonds lj 1 1 0 coul 1 1 1", "cohesive", square, 3);
+  const Chain half = chain_with("special_bonds lj 1 1 0.5 coul 1 1 1", "cohesive", square, 3);
+  ASSERT_GT(norm(full.f[0] - off.f[0]), 10.0) << "atoms 1 and 4 in contact";
+  expect_near(half.f[0], off.f[0] + 0.5 * (full.f[0] - off.f[0]), 1e-12, "force on 1");
+  expect_near(half.t[0], off.t[0] + 0.5 * (full.t[0] - off.t[0]), 1e-12, "torque on 1");
 }
 
 }    // namespace
