@@ -43,17 +43,13 @@ def smoothed(t, s, width):
     return np.convolve(s, kernel, "same") / np.convolve(np.ones_like(s), kernel, "same")
 
 
-def events(t, s, drop=0.3, smooth=0.1, floor=0.05, high=None):
+def events(t, s, drop=0.3, smooth=0.1, floor=0.05):
     """Slip events as a list of (peak time, critical stress, stress drop, end time).
 
     The hysteresis runs on the signal smoothed over `smooth` time units, so that the
     ringing after a slip (period ~0.05 with the paper's kn and m = 1) is not taken for
     slips; the critical stress is the raw maximum within `smooth` of the smoothed peak.
-    smooth=0: the raw signal throughout (for a period not much longer than `smooth`, where
-    the hysteresis and `high` alone keep the ringing out).
-    A fall counts if it exceeds `drop` times the spread and `floor` times the level; with
-    `high`, only a peak above the 5th percentile plus `high` times the spread (e.g. 0.6:
-    the upper 40 % of the range) is a slip, though a lower one still resets the hysteresis."""
+    A fall counts if it exceeds `drop` times the spread and `floor` times the level."""
     t, s = np.asarray(t, float), np.asarray(s, float)
     if len(s) < 3:
         return []
@@ -66,8 +62,6 @@ def events(t, s, drop=0.3, smooth=0.1, floor=0.05, high=None):
     found = []
 
     def record(ip, il):
-        if high is not None and not m[ip] > lo + high * (hi - lo):
-            return
         near = np.abs(t - t[ip]) <= max(smooth, 0.0)
         crit = float(s[near].max())
         found.append((float(t[near][np.argmax(s[near])]), crit, crit - float(m[il]), float(t[il])))

@@ -51,17 +51,6 @@ class Sawtooth(unittest.TestCase):
         t, s = sawtooth(ring=0.4)
         self.assertGreater(len(stickslip.events(t, s, smooth=0.0)), 6)
 
-    def test_raw_signal_upper_peaks_only(self):
-        # tools/accuracy's use: the raw signal, a slip only from a peak in the upper 40 % of the
-        # range; every cycle here also falls by 0.7e5 from 1.5e5, in the lower 60 %
-        t = np.arange(0.0, 20.0, 0.005)
-        s = np.interp(np.mod(t, 3.0), [0.0, 1.0, 1.05, 3.0], [0.5e5, 1.5e5, 0.8e5, 2.5e5])
-        self.assertEqual(len(stickslip.events(t, s, smooth=0, floor=0)), 13)
-        found = stickslip.events(t, s, smooth=0, floor=0, high=0.6)
-        self.assertEqual([round(e[0], 3) for e in found], [2.995, 5.995, 8.995, 11.995, 14.995, 17.995])
-        for peak_time, crit, _, _ in found:    # the raw peak itself, no window around it
-            self.assertEqual(crit, s[np.searchsorted(t, peak_time)])
-
     def test_other_scale(self):
         t, s = sawtooth(period=0.4, crit=3e3, drop=1e3, t_end=4.0, dt=0.002)
         res = stickslip.summary(t, s, smooth=0.02)
