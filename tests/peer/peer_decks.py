@@ -1,0 +1,290 @@
+#!/usr/bin/env python3
+"""Run one of LAMMPS's own granular example decks with gran/hooke/cohesive and with
+pair_style granular in place of its pair style, and compare their thermo output
+(tests/peer.cmake, doc/crosscheck.md "Peer decks").
+
+  peer_decks.py DECK --workdir DIR [--np N] [--steps N] [--thermo N] [--meff EXPR]
+                [--skin-factor F] [--rtol R] [--rtol-ours R2] [--ignore COLUMN ...]
+                [--var NAME VALUE ...]
+
+The deck's pair style (gran/hooke, gran/hooke/history or gran/hertz/history, also as the one
+sub-style of pair_style hybrid) is replaced in four runs:
+  ours          pair_style gran/hooke/cohesive (after plugin load)
+                pair_coeff * * kn K gamman G gammas S mu M   (range 0)
+  granular      pair_style granular
+                pair_coeff * * hooke K G damping velocity tangential linear_nohistory S/G M
+  granular-skin granular with the neighbor skin times F (default 1.5): every sum over
+                several contacts in another order
+  granular-ulp  granular with K, G, S/G and M each one unit in the last place (or two) up:
+                every contact force rounded differently, as ours rounds it differently
+K and M are the deck's kn and xmu; G and S its gamman and gammat (NULL: gamman/2, as those
+styles default it) times EXPR, a LAMMPS equal-style formula (default 1): those styles scale
+their dashpots by the pair's effective mass, ours and `damping velocity` do not, so EXPR is
+the effective mass of the deck's typical pair.  The deck's walls (fix wall/gran,
+wall/gran/region) and insertion (fix pour, fix deposit) stay as they are, and every run
+starts from the deck's empty box.  Dumps go; the runs are cut to N steps in all (--steps; the
+rest of the deck is dropped); thermo every --thermo steps, with 15 digits, and three
+columns more: c_peer_ke and c_peer_rot (translational and rotational kinetic energy: a
+deck's `ke` is -0 when its box starts empty, the temperature counts its degrees of freedom
+at the start) and c_peer_contacts (compute contact/atom summed: twice the touching pairs).
+
+The difference of two thermo rows is the largest over the columns (but Step, CPU,
+c_peer_contacts and --ignore) of |a - b| / max(|a|, |b|).  The chaos step is the first row
+where granular-skin or granular-ulp differs from granular by more than --rtol (1e-6).  On
+every row before it (all rows if there is none) ours must agree with granular within
+--rtol-ours (1e-5: round-off grows about tenfold per hundred steps once contacts form, and
+ours' round-off differs from granular's by a few units in the last place per contact, so it
+may run that far ahead of the yardsticks), and at least one of those rows must have
+contacts (c_peer_contacts of granular), so that the comparison covers collisions.
+
+Every file goes under DIR (one folder per run); DIR/summary.json holds the numbers.
+"""
+import argparse
+import json
+import os
+import re
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "decks"))
+from run_deck import finish, run, thermo_rows    # noqa: E402
+from stability_check import by_step              # noqa: E402
+
+GRAN_STYLES = ("gran/hooke", "gran/hooke/history", "gran/hertz/history")
+DROP = ("dump", "dump_modify", "undump", "write_dump", "restart", "write_restart")
+FILE_ARG = {"molecule": 2, "read_data": 1, "read_restart": 1, "include": 1}
+# thermo columns the driver adds to the deck's own: the translational and rotational kinetic
+# energy (a deck's `ke` can be -0 when its box starts empty: the temperature's degrees of
+# freedom are counted at the start) and the number of contacts, twice the pairs that touch
+CONTACTS = "c_peer_contacts"
+EXTRA = ["compute peer_ke all ke", "compute peer_rot all erotate/sphere",
+         "compute peer_contact_atom all contact/atom",
+         "compute peer_contacts all reduce sum c_peer_contact_atom"]
+EXTRA_COLUMNS = ["c_peer_ke", "c_peer_rot", CONTACTS]
+
+
+def commands(text):
+    """The deck as a list of commands: comments stripped, continuation lines (&) joined."""
+    out, pending = [], ""
+    for line in text.splitlines():
+        # a '#' outside quotes starts a comment
+        quote, cut = None, len(line)
+        for i, ch in enumerate(line):
+            if ch in "\"'":
+                quote = None if quote == ch else (quote or ch)
+            elif ch == "#" and quote is None:
+                cut = i
+                break
+        line = line[:cut].rstrip()
+        if line.endswith("&"):
+            pending += line[:-1] + " "
+            continue
+        line = pending + line
+        pending = ""
+        if line.strip():
+            out.append(" ".join(line.split()))
+    if pending.strip():
+        out.append(" ".join(pending.split()))
+    return out
+
+
+def formula(token):
+    """A deck token (a number, ${name} or $x) as a term of an equal-style formula."""
+    token = re.sub(r"\$\{(\w+)\}", r"v_\1", token)
+    return "(" + re.sub(r"\$([A-Za-z0-9_])", r"v_\1", token) + ")"
+
+
+def mapping(style, args, meff):
+    """Variable definitions for the mapped coefficients of a gran/* pair style line."""
+    if style not in GRAN_STYLES or len(args) < 6:
+        raise SystemExit(f"peer_decks.py: cannot map pair_style {style} {' '.join(args)}")
+    kn, _kt, gamman, gammat, xmu = args[:5]
+    gn = formula(gamman)
+    # the ratio first, so that granular's xt * gamman is ours' gammas to the last bit
+    xt = "0.5" if gammat == "NULL" else f"{formula(gammat)}/{gn}"
+    return [f"variable peer_kn equal {formula(kn)}",
+            f"variable peer_gn equal {gn}*({meff})",
+            f"variable peer_xt equal {xt}",
+            "variable peer_gs equal v_peer_xt*v_peer_gn",
+            f"variable peer_mu equal {formula(xmu)}"]
+
+
+# each run's pair style and pair_coeff arguments.  $(v_x) gives the mapped values to the last
+# bit (${x} would round them to 15 digits); granular-ulp takes each one unit in the last place
+# (or two) up: the same law with its coefficients rounded the other way
+STYLES = {
+    "ours": ("gran/hooke/cohesive", "kn {kn} gamman {gn} gammas {gs} mu {mu}"),
+    "granular": ("granular", "hooke {kn} {gn} damping velocity tangential linear_nohistory {xt} {mu}"),
+}
+EXACT = {key: f"$(v_peer_{key})" for key in ("kn", "gn", "gs", "xt", "mu")}
+ULP = {key: f"$(v_peer_{key}*(1+2.220446049250313e-16))" for key in EXACT}
+VARIANTS = ["ours", "granular", "granular-skin", "granular-ulp"]
+YARDSTICKS = ["granular-skin", "granular-ulp"]
+
+
+def rewrite(cmds, variant, deckdir, steps, thermo, meff, skin_factor):
+    """The deck's commands for one variant (ours, granular, granular-skin)."""
+    style, coeffs = STYLES["ours" if variant == "ours" else "granular"]
+    coeffs = coeffs.format(**(ULP if variant == "granular-ulp" else EXACT))
+    out = ["plugin load grancohesiveplugin.so"] if variant == "ours" else []
+    hybrid, left, replaced, skin = False, steps, False, False
+    for cmd in cmds:
+        words = cmd.split()
+        name = words[0]
+        if name in DROP:
+            continue
+        if name in FILE_ARG and len(words) > FILE_ARG[name]:
+            path = os.path.join(deckdir, words[FILE_ARG[name]])
+            if os.path.exists(path):
+                words[FILE_ARG[name]] = path
+            cmd = " ".join(words)
+        if name == "pair_style":
+            hybrid = words[1] == "hybrid"
+            gran = words[2:] if hybrid else words[1:]
+            if hybrid and (len(gran) < 1 or gran[0] not in GRAN_STYLES or
+                           any(w in GRAN_STYLES or w.startswith("lj") for w in gran[1:])):
+                raise SystemExit(f"peer_decks.py: hybrid with more than one sub-style: {cmd}")
+            out += mapping(gran[0], gran[1:], meff)
+            out.append(f"pair_style hybrid {style}" if hybrid else f"pair_style {style}")
+            replaced = True
+            continue
+        if name == "pair_coeff" and replaced:
+            if hybrid:
+                out.append(f"pair_coeff {words[1]} {words[2]} {style} {coeffs}")
+            else:
+                out.append(f"pair_coeff {words[1]} {words[2]} {coeffs}")
+            continue
+        if name == "neighbor" and variant == "granular-skin":
+            out.append(f"neighbor $({skin_factor}*{formula(words[1])}) {' '.join(words[2:])}")
+            skin = True
+            continue
+        if name == "thermo":
+            out.append(f"thermo {thermo}")
+            continue
+        if name == "thermo_style":
+            if words[1] != "custom":
+                raise SystemExit(f"peer_decks.py: thermo_style {words[1]}: only custom is rewritten")
+            out += EXTRA
+            out.append(cmd + " " + " ".join(EXTRA_COLUMNS))
+            out.append("thermo_modify format float %.15g")
+            continue
+        if name == "run":
+            n = min(int(words[1]), left)
+            left -= n
+            out.append(f"run {n}" + (" " + " ".join(words[2:]) if len(words) > 2 else ""))
+            if left == 0:
+                break
+            continue
+        out.append(cmd)
+    if not replaced:
+        raise SystemExit("peer_decks.py: the deck has no granular pair_style to replace")
+    if variant == "granular-skin" and not skin:
+        raise SystemExit("peer_decks.py: the deck sets no neighbor skin to change")
+    return "\n".join(out) + "\n"
+
+
+def row_diff(a, b, ignore):
+    """The largest relative difference over the columns of two thermo rows (dicts)."""
+    worst, col = 0.0, None
+    for key, x in a.items():
+        if key in ignore or key not in b:
+            continue
+        y = b[key]
+        d = abs(x - y) / max(abs(x), abs(y)) if x != y else 0.0
+        if d > worst:
+            worst, col = d, key
+    return worst, col
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("deck")
+    ap.add_argument("--workdir", required=True)
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--steps", type=int, default=5000)
+    ap.add_argument("--thermo", type=int, default=100)
+    ap.add_argument("--meff", default="1")
+    ap.add_argument("--skin-factor", type=float, default=1.5)
+    ap.add_argument("--rtol", type=float, default=1e-6)
+    ap.add_argument("--rtol-ours", type=float, default=1e-5)
+    ap.add_argument("--ignore", action="append", default=[])
+    ap.add_argument("--var", nargs=2, action="append", default=[])
+    args = ap.parse_args()
+
+    deck = os.path.abspath(args.deck)
+    with open(deck) as f:
+        cmds = commands(f.read())
+    failures, tables = [], {}
+    for variant in VARIANTS:
+        work = os.path.join(os.path.abspath(args.workdir), variant)
+        os.makedirs(work, exist_ok=True)
+        text = rewrite(cmds, variant, os.path.dirname(deck), args.steps, args.thermo, args.meff,
+                       args.skin_factor)
+        path = os.path.join(work, "in." + os.path.basename(deck).removeprefix("in.") + "." + variant)
+        with open(path, "w") as f:
+            f.write(text)
+        rc, out = run(path, args.np, args.var, work)
+        if rc != 0 or "Total wall time" not in out:
+            print(out[-3000:])
+            failures.append(f"{variant} failed (exit code {rc}); deck and log in {work}")
+        else:
+            tables[variant] = by_step(thermo_rows(out))
+    if failures:
+        return finish(failures)
+
+    ignore = {"Step", "CPU", CONTACTS} | set(args.ignore)
+    ref = tables["granular"]
+    steps = sorted(ref)
+    others = [v for v in VARIANTS if v != "granular"]
+    if any(sorted(tables[v]) != steps for v in others):
+        return finish(["thermo steps differ: " + ", ".join(f"{v} {len(tables[v])} rows"
+                                                           for v in VARIANTS)])
+    print(f"{'step':>8} {'contacts':>9}" + "".join(f" {v:>24}" for v in others))
+    print(" " * 18 + "   (largest relative difference against granular, and its column)")
+    diffs = {v: [] for v in others}
+    for step in steps:
+        line = f"{step:8d} {ref[step].get(CONTACTS, 0.0):9.4g}"
+        for v in others:
+            d, col = row_diff(tables[v][step], ref[step], ignore)
+            diffs[v].append(d)
+            line += f" {d:9.2e} {col or '':>14}"
+        print(line)
+
+    def first_beyond(v):
+        return next((steps[k] for k, d in enumerate(diffs[v]) if d > args.rtol), None)
+
+    first = {v: first_beyond(v) for v in others}
+    yardsticks = [first[v] for v in YARDSTICKS if first[v] is not None]
+    chaos = min(yardsticks) if yardsticks else None
+    n_before = len([s for s in steps if chaos is None or s < chaos])
+    worst = {v: max(diffs[v][:n_before], default=0.0) for v in others}
+    touching = [s for s in steps[:n_before] if ref[s].get(CONTACTS, 0.0) > 0]
+
+    def at(step):
+        return f"step {step}" if step is not None else f"none within {steps[-1]} steps"
+
+    print(f"beyond {args.rtol:g} first: granular with skin x{args.skin_factor:g} "
+          f"{at(first['granular-skin'])}, granular with coefficients + 1 ulp "
+          f"{at(first['granular-ulp'])}, "
+          f"ours {at(first['ours'])}")
+    print(f"chaos: {at(chaos)}; before it {n_before} rows ({len(touching)} with contacts), largest "
+          "relative difference " + ", ".join(f"{v} {worst[v]:.3e}" for v in others))
+    if worst["ours"] > args.rtol_ours:
+        failures.append(f"ours differs from granular by {worst['ours']:.3e} (> {args.rtol_ours:g}) "
+                        f"before the chaos step ({at(chaos)}); first beyond {args.rtol:g} at "
+                        f"{at(first['ours'])}")
+    if not touching:
+        failures.append("no atoms in contact before the chaos step: the comparison shows nothing")
+    summary = {"deck": os.path.basename(deck), "np": args.np, "steps": steps[-1],
+               "thermo_rows": len(steps), "rtol": args.rtol, "rtol_ours": args.rtol_ours,
+               "chaos_step": chaos,
+               "first_beyond": first, "rows_compared": n_before,
+               "rows_with_contacts": len(touching), "worst_before_chaos": worst,
+               "worst_all_rows": {v: max(diffs[v]) for v in others},
+               "atoms_end": ref[steps[-1]].get("Atoms")}
+    with open(os.path.join(args.workdir, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=1)
+    return finish(failures)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
