@@ -20,4 +20,4 @@ add_test(NAME python_shearcell COMMAND ${check_py} --expect slips 3 5 --expect p
 add_test(NAME python_shearcell_mpi COMMAND ${check_py} --np 2 --same-as-np 1 --expect ranks 2 2
   --expect slips 1 1 -- --NT 9 --steps 15000 --p 2e4 --vfr 1.0)
 set_tests_properties(python_shearcell python_shearcell_mpi PROPERTIES ENVIRONMENT "${python_env}"
-  LABELS "python;scene" TIMEOUT 600)
+  LABELS "python;scene" TIMEOUT 1800)

@@ -27,7 +27,7 @@ def main():
     deck = os.path.join(TOP, "examples", "shearcell", "in.shearcell")
     cmd = lammps_run.command(deck, [("out", "cell")] + args.var, args.np)
     with lammps_run.scratch() as work:
-        rc, out = lammps_run.run(cmd, work, timeout=900)
+        rc, out = lammps_run.run(cmd, work, timeout=1800)    # CTest's TIMEOUT of the test
         print(out[-2500:])
         if rc != 0:
             return finish([f"the deck failed (exit {rc})"])

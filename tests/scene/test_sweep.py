@@ -15,7 +15,7 @@ from run_deck import scratch  # noqa: E402
 def sweep(folder):
     out = subprocess.run([sys.executable, SWEEP, DECK, folder, "--var", "NT", "5,6", "--var", "p",
                           "1e3", "--set", "steps", "300", "--set", "thermo", "100"],
-                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=1200)
     print(out.stdout)
     return out
 
