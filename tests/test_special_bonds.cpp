@@ -94,4 +94,25 @@ TEST(SpecialBonds, OneFourFactorAlone)
   expect_near(half.t[0], off.t[0] + 0.5 * (full.t[0] - off.t[0]), 1e-12, "torque on 1");
 }
 
+// special bonds lj 0 with coul 1 keep the bonded pair in the lists: compute pair/local reports it
+// as no contact at all (no force, no delta), as it is for the force loop
+TEST(SpecialBonds, PairLocalShowsNoContactForASwitchedOffPair)
+{
+  Lammps L;
+  bonded_chain(L, "special_bonds lj 0 1 1 coul 1 1 1");
+  int bonded = 0, other = 0;
+  for (const auto &row : pair_local(L, "p1 p5")) {
+    if (row.ti + row.tj == 3) {    // atoms 1 and 2
+      bonded++;
+      EXPECT_EQ(row.q[0], 0.0) << "normal force";
+      EXPECT_EQ(row.q[1], 0.0) << "delta";
+    } else if (row.ti + row.tj == 5) {    // atoms 2 and 3
+      other++;
+      EXPECT_LT(row.q[1], 0.0) << "the unbonded pair overlaps";
+    }
+  }
+  EXPECT_EQ(bonded, 1) << "the bonded pair is in the list";
+  EXPECT_EQ(other, 1);
+}
+
 }    // namespace

@@ -6,6 +6,9 @@
 #include "error.h"
 #include "neighbor.h"
 
+#include <regex>
+#include <type_traits>
+
 using namespace grancoh_test;
 
 namespace {
@@ -239,8 +242,17 @@ std::string grow(const std::string &style_args, double rate)
 
 TEST(Growth, BeyondTheCutoffIsAnError)
 {
+  // the error comes at the first check point after the growth: step 100 (the thermo step) in
+  // LAMMPS 4 Feb 2025, step 1 in 4 Jul 2026; the radius it names must be that of its step
   const std::string msg = grow("", 0.002);
-  EXPECT_NE(msg.find("atom 1 of type 1 has grown to radius 1.1 at step 100"), std::string::npos) << msg;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      msg, m, std::regex("atom 1 of type 1 has grown to radius ([0-9.]+) at step ([0-9]+)")))
+      << msg;
+  const int step = std::stoi(m[2]);
+  EXPECT_GE(step, 1);
+  EXPECT_LE(step, 100);
+  EXPECT_NEAR(std::stod(m[1]), 1.0 + 0.001 * step, 1e-6) << msg;
   EXPECT_NE(msg.find("beyond the largest radius 1 the neighbor cutoff of its type was sized for"),
             std::string::npos)
       << msg;
@@ -250,6 +262,14 @@ TEST(Growth, WithinACutoffGivenByPairStyle)
 {
   // cutoff 3: each radius may grow by 0.5; after 100 steps the diameters are 2.4, in contact
   EXPECT_EQ(grow("cutoff 3.0", 0.004), "");
+}
+
+TEST(Growth, EachAtomHalfTheSlack)
+{
+  // cutoff 3: two atoms growing by 0.5 each still meet within it; at radius 1.6 (diameter
+  // 3.2 after 100 steps) two such atoms could be 3.2 apart and out of the lists
+  const std::string msg = grow("cutoff 3.0", 0.012);
+  EXPECT_NE(msg.find("beyond the largest radius 1.5 the neighbor cutoff"), std::string::npos) << msg;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -306,14 +326,29 @@ TEST(NeighborMulti, CollectionsFindEveryPair)
   }
 }
 
+// LAMMPS 4 Feb 2025 asks the pair style for the cutoffs of neighbor multi's finite-size
+// collections (Pair::atom2cut, Pair::radii2cut); 4 Jul 2026 has no such hooks and takes the
+// radii plus the skin.  Whether Pair has them is found from the headers themselves.
+template <class P, class = void> struct HasAtom2cut : std::false_type {};
+template <class P>
+struct HasAtom2cut<P, std::void_t<decltype(std::declval<P &>().atom2cut(0))>> : std::true_type {};
+
+template <class P> void expect_atom_cutoffs(Lammps &L, P *pair)
+{
+  if constexpr (HasAtom2cut<P>::value) {
+    const int i = L.local_index(1);
+    EXPECT_DOUBLE_EQ(pair->atom2cut(i), 2.0 * L.lmp->atom->radius[i] + 0.05);
+    EXPECT_DOUBLE_EQ(pair->radii2cut(1.0, 0.6), 1.65);
+  } else {
+    GTEST_SKIP() << "LAMMPS " << L.lmp->version << " has no Pair::atom2cut and Pair::radii2cut";
+  }
+}
+
 TEST(NeighborMulti, AtomCutoffs)
 {
   Lammps L;
   polydisperse_packing(L, {"neighbor 0.3 bin"});
-  auto *pair = L.lmp->force->pair;
-  const int i = L.local_index(1);
-  EXPECT_DOUBLE_EQ(pair->atom2cut(i), 2.0 * L.lmp->atom->radius[i] + 0.05);
-  EXPECT_DOUBLE_EQ(pair->radii2cut(1.0, 0.6), 1.65);
+  expect_atom_cutoffs(L, L.lmp->force->pair);
 }
 
 /* ---------------------------------------------------------------------- */
