@@ -24,18 +24,20 @@ the effective mass of the deck's typical pair.  The deck's walls (fix wall/gran,
 wall/gran/region) and insertion (fix pour, fix deposit) stay as they are, and every run
 starts from the deck's empty box.  Dumps go; the runs are cut to N steps in all (--steps; the
 rest of the deck is dropped); thermo every --thermo steps, with 15 digits, and three
-columns more: c_peer_ke and c_peer_rot (translational and rotational kinetic energy: a
-deck's `ke` is -0 when its box starts empty, the temperature counts its degrees of freedom
-at the start) and c_peer_contacts (compute contact/atom summed: twice the touching pairs).
+columns more: c_peer_ke and c_peer_rot (translational and rotational kinetic energy; the
+funnel's `ke` is -0 all along its first run, its temperature having counted the degrees of
+freedom of the empty box) and c_peer_contacts (compute contact/atom summed: twice the
+touching pairs).
 
 The difference of two thermo rows is the largest over the columns (but Step, CPU,
 c_peer_contacts and --ignore) of |a - b| / max(|a|, |b|).  The chaos step is the first row
 where granular-skin or granular-ulp differs from granular by more than --rtol (1e-6).  On
 every row before it (all rows if there is none) ours must agree with granular within
---rtol-ours (1e-5: round-off grows about tenfold per hundred steps once contacts form, and
-ours' round-off differs from granular's by a few units in the last place per contact, so it
-may run that far ahead of the yardsticks), and at least one of those rows must have
-contacts (c_peer_contacts of granular), so that the comparison covers collisions.
+--rtol-ours (1e-5: ours rounds every contact force differently from granular by a few units
+in the last place, granular-ulp by one or two, so ours may run a decade of growth ahead of
+the yardsticks; in the box deck it reaches 2.5e-6 where granular-ulp has 8.5e-7), and at
+least one of those rows must have contacts (c_peer_contacts of granular), so that the
+comparison covers collisions.
 
 Every file goes under DIR (one folder per run); DIR/summary.json holds the numbers.
 """
@@ -52,9 +54,7 @@ from stability_check import by_step              # noqa: E402
 GRAN_STYLES = ("gran/hooke", "gran/hooke/history", "gran/hertz/history")
 DROP = ("dump", "dump_modify", "undump", "write_dump", "restart", "write_restart")
 FILE_ARG = {"molecule": 2, "read_data": 1, "read_restart": 1, "include": 1}
-# thermo columns the driver adds to the deck's own: the translational and rotational kinetic
-# energy (a deck's `ke` can be -0 when its box starts empty: the temperature's degrees of
-# freedom are counted at the start) and the number of contacts, twice the pairs that touch
+# the thermo columns the driver adds to the deck's own
 CONTACTS = "c_peer_contacts"
 EXTRA = ["compute peer_ke all ke", "compute peer_rot all erotate/sphere",
          "compute peer_contact_atom all contact/atom",
@@ -122,7 +122,7 @@ YARDSTICKS = ["granular-skin", "granular-ulp"]
 
 
 def rewrite(cmds, variant, deckdir, steps, thermo, meff, skin_factor):
-    """The deck's commands for one variant (ours, granular, granular-skin)."""
+    """The deck's commands for one variant (ours, granular, granular-skin, granular-ulp)."""
     style, coeffs = STYLES["ours" if variant == "ours" else "granular"]
     coeffs = coeffs.format(**(ULP if variant == "granular-ulp" else EXACT))
     out = ["plugin load grancohesiveplugin.so"] if variant == "ours" else []
@@ -140,9 +140,9 @@ def rewrite(cmds, variant, deckdir, steps, thermo, meff, skin_factor):
         if name == "pair_style":
             hybrid = words[1] == "hybrid"
             gran = words[2:] if hybrid else words[1:]
-            if hybrid and (len(gran) < 1 or gran[0] not in GRAN_STYLES or
-                           any(w in GRAN_STYLES or w.startswith("lj") for w in gran[1:])):
-                raise SystemExit(f"peer_decks.py: hybrid with more than one sub-style: {cmd}")
+            # six arguments and limit_damping: anything more is another sub-style of hybrid
+            if len(gran) > 8 or (len(gran) == 8 and gran[7] != "limit_damping"):
+                raise SystemExit(f"peer_decks.py: more than one granular pair style: {cmd}")
             out += mapping(gran[0], gran[1:], meff)
             out.append(f"pair_style hybrid {style}" if hybrid else f"pair_style {style}")
             replaced = True
