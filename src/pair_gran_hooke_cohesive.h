@@ -101,6 +101,8 @@ class PairGranHookeCohesive : public Pair {
             int SPECIAL, class Sink>
   void scalar_rows(const Rows &, Sink &);
   template <int DASHPOT, int ATTRACT, int PLANAR, int NEWTON_PAIR> void packed_rows(const Rows &);
+  template <int PLANAR, int NEWTON_PAIR>
+  void scatter_batch(const PairBatch &, int, bool, GranCohesive::Vec3 *, GranCohesive::Vec3 *);
   template <class Sink> void kernel_table(Kernel<Sink> *);
   template <int PLANAR, class Sink> void kernel_table_for(Kernel<Sink> *);
   template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, class Sink>

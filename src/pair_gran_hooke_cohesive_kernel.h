@@ -184,34 +184,43 @@ namespace GranCohesive {
   {
     const V negwarn = V::all(-warn), cf2 = V::all(coincident2), zero = V::zero();
     V bad = zero;
+    // local copies: the compiler then knows the stores below do not change them
+    const double *_noalias const delx = b.delx, *_noalias const dely = b.dely,
+                                 *_noalias const delz = b.delz, *_noalias const rsqs = b.rsq,
+                                 *_noalias const radis = b.radi, *_noalias const radjs = b.radj;
+    const int *_noalias const is = b.i, *_noalias const js = b.j;
+    const Param *const *_noalias const ps = b.p;
+    double *_noalias const fx = b.fx, *_noalias const fy = b.fy, *_noalias const fz = b.fz;
+    double *_noalias const tix = b.tix, *_noalias const tiy = b.tiy, *_noalias const tiz = b.tiz;
+    double *_noalias const tjx = b.tjx, *_noalias const tjy = b.tjy, *_noalias const tjz = b.tjz;
+    double *_noalias const gap = b.gap;
     for (int k = 0; k < n; k += V::LANES) {
-      const Param *const *const pk = b.p + k;
+      const Param *const *const pk = ps + k;
       auto coeff = [&](double Param::*c) {
         return UNIFORM ? V::all(uni->*c) : V::gather(pk, c);
       };
       const LaneCoeffs<V> c{coeff(&Param::kn), coeff(&Param::gamman), coeff(&Param::gammas),
                             coeff(&Param::mu)};
-      const V rsq = V::load(b.rsq + k), ri = V::load(b.radi + k), rj = V::load(b.radj + k);
-      const V del[3] = {V::load(b.delx + k), V::load(b.dely + k),
-                        PLANAR ? zero : V::load(b.delz + k)};
+      const V rsq = V::load(rsqs + k), ri = V::load(radis + k), rj = V::load(radjs + k);
+      const V del[3] = {V::load(delx + k), V::load(dely + k), PLANAR ? zero : V::load(delz + k)};
       V dv[3], w[3];
-      motion<V, DASHPOT, FRICTION, PLANAR>(v, omega, b.i + k, b.j + k, ri, rj, dv, w);
+      motion<V, DASHPOT, FRICTION, PLANAR>(v, omega, is + k, js + k, ri, rj, dv, w);
       const Contact<V, DASHPOT, FRICTION, PLANAR> ct(del, rsq, ri, rj, c, dv, w);
 
       const V radsum = ri + rj;
       bad = bad | less_eq(rsq, cf2 * radsum * radsum) | less(ct.gap, negwarn * radsum);
-      store(b.gap + k, ct.gap);
-      store(b.fx + k, ct.f[0]);
-      store(b.fy + k, ct.f[1]);
-      if (!PLANAR) store(b.fz + k, ct.f[2]);
+      store(gap + k, ct.gap);
+      store(fx + k, ct.f[0]);
+      store(fy + k, ct.f[1]);
+      if (!PLANAR) store(fz + k, ct.f[2]);
       if (FRICTION) {
-        store(b.tiz + k, ct.ti[2]);
-        store(b.tjz + k, ct.tj[2]);
+        store(tiz + k, ct.ti[2]);
+        store(tjz + k, ct.tj[2]);
         if (!PLANAR) {
-          store(b.tix + k, ct.ti[0]);
-          store(b.tiy + k, ct.ti[1]);
-          store(b.tjx + k, ct.tj[0]);
-          store(b.tjy + k, ct.tj[1]);
+          store(tix + k, ct.ti[0]);
+          store(tiy + k, ct.ti[1]);
+          store(tjx + k, ct.tj[0]);
+          store(tjy + k, ct.tj[1]);
         }
       }
     }
@@ -272,14 +281,21 @@ void PairGranHookeCohesive::scalar_rows(const Rows &rows, Sink &sink)
   const int nlocal = atom->nlocal, np1 = atom->ntypes + 1;
   const double warn = overlap_warn;
   const bool stats = EVFLAG && eflag_global;
+  double tally[NSTATS] = {0.0, 0.0, 0.0, 0.0, 0.0};
 
+  // locals: the calls in the loop (record_*) could otherwise change them for the compiler
+  const int *_noalias const ilist = list->ilist;
+  const int *_noalias const numneigh = list->numneigh;
+  int **const firstneigh = list->firstneigh;
+  auto *_noalias const f = rows.f;
+  auto *_noalias const torque = rows.torque;
   for (int ii = rows.from; ii < rows.to; ii++) {
-    const int i = list->ilist[ii];
+    const int i = ilist[ii];
     const double xi[3] = {x[i].x, x[i].y, PLANAR ? 0.0 : x[i].z};
     const double radi = radius[i];
     const Param *_noalias const prow = params + type[i] * np1;
-    const int *_noalias const jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
+    const int *_noalias const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
     RowSums<FRICTION, PLANAR> sums;
 
     for (int jj = 0; jj < jnum; jj++) {
@@ -306,7 +322,12 @@ void PairGranHookeCohesive::scalar_rows(const Rows &rows, Sink &sink)
       const double gap = c.gap.m;
       if (gap < -warn * radsum) record_overlap(i, j, gap, radsum);
       double fij[3] = {c.f[0].m, c.f[1].m, c.f[2].m};
-      double ti[3] = {c.ti[0].m, c.ti[1].m, c.ti[2].m}, tj[3] = {c.tj[0].m, c.tj[1].m, c.tj[2].m};
+      double ti[3] = {0.0, 0.0, 0.0}, tj[3] = {0.0, 0.0, 0.0};
+      if (FRICTION)
+        for (int k = 0; k < 3; k++) {
+          ti[k] = c.ti[k].m;
+          tj[k] = c.tj[k].m;
+        }
       if (SPECIAL)
         for (int k = 0; k < 3; k++) {
           fij[k] *= factor;
@@ -315,7 +336,7 @@ void PairGranHookeCohesive::scalar_rows(const Rows &rows, Sink &sink)
         }
       sums.add(fij, ti);
       const bool jown = NEWTON_PAIR || j < nlocal;
-      if (jown) push_j<FRICTION, PLANAR>(rows.f[j], FRICTION ? &rows.torque[j] : nullptr, fij, tj);
+      if (jown) push_j<FRICTION, PLANAR>(f[j], FRICTION ? &torque[j] : nullptr, fij, tj);
 
       if (EVFLAG) {
         const double evdwl = eflag_either ? factor * 0.5 * p.kn * (gap * gap - p.range * p.range)
@@ -324,19 +345,64 @@ void PairGranHookeCohesive::scalar_rows(const Rows &rows, Sink &sink)
         if (stats) {
           const double share =
               jown ? factor : 0.5 * factor;    // a pair shared with another rank counts half
-          rows.stats[NPAIRS] += jown ? 1.0 : 0.5;
-          if (gap > 0.0) rows.stats[NATTRACT] += jown ? 1.0 : 0.5;
-          rows.stats[MAXOVERLAP] = fmax(rows.stats[MAXOVERLAP], -gap);
-          rows.stats[PDASHPOT] += share * c.pdash.m;
-          rows.stats[PFRICTION] += share * c.pfric.m;
+          tally[NPAIRS] += jown ? 1.0 : 0.5;
+          if (gap > 0.0) tally[NATTRACT] += jown ? 1.0 : 0.5;
+          tally[MAXOVERLAP] = fmax(tally[MAXOVERLAP], -gap);
+          tally[PDASHPOT] += share * c.pdash.m;
+          tally[PFRICTION] += share * c.pfric.m;
         }
       }
     }
-    sums.give(rows.f[i], FRICTION ? &rows.torque[i] : nullptr);
+    sums.give(f[i], FRICTION ? &torque[i] : nullptr);
   }
+  if (stats)
+    for (int k = 0; k < NSTATS; k++)
+      rows.stats[k] = k == MAXOVERLAP ? fmax(rows.stats[k], tally[k]) : rows.stats[k] + tally[k];
 }
 
 #if GRANCOH_PACKED
+// the forces and torques of a computed batch given to atoms i and j, row by row in list order;
+// check: some pair needs the coincidence or overlap check
+template <int PLANAR, int NEWTON_PAIR>
+void PairGranHookeCohesive::scatter_batch(const PairBatch &b, int nrows, bool check,
+                                          GranCohesive::Vec3 *_noalias f,
+                                          GranCohesive::Vec3 *_noalias torque)
+{
+  using namespace GranCohesive;
+  const int nlocal = atom->nlocal;
+  const double warn = overlap_warn, coincident2 = COINCIDENT * COINCIDENT;
+  const int *_noalias const bi = b.i, *_noalias const bj = b.j, *_noalias const rowend = b.rowend;
+  const double *_noalias const rsq = b.rsq, *_noalias const radi = b.radi,
+                               *_noalias const radj = b.radj, *_noalias const gap = b.gap;
+  const double *_noalias const fx = b.fx, *_noalias const fy = b.fy, *_noalias const fz = b.fz;
+  const double *_noalias const tix = b.tix, *_noalias const tiy = b.tiy,
+                               *_noalias const tiz = b.tiz;
+  const double *_noalias const tjx = b.tjx, *_noalias const tjy = b.tjy,
+                               *_noalias const tjz = b.tjz;
+  int k = 0;
+  for (int row = 0; row < nrows; row++) {
+    const int i = bi[k];
+    RowSums<1, PLANAR> sums;
+    for (; k < rowend[row]; k++) {
+      const int j = bj[k];
+      if (check) {
+        const double radsum = radi[k] + radj[k];
+        if (rsq[k] <= coincident2 * radsum * radsum) {
+          record_coincident(i, j);    // no normal: the pair is left out
+          continue;
+        }
+        if (gap[k] < -warn * radsum) record_overlap(i, j, gap[k], radsum);
+      }
+      const double fij[3] = {fx[k], fy[k], PLANAR ? 0.0 : fz[k]};
+      const double ti[3] = {PLANAR ? 0.0 : tix[k], PLANAR ? 0.0 : tiy[k], tiz[k]};
+      const double tj[3] = {PLANAR ? 0.0 : tjx[k], PLANAR ? 0.0 : tjy[k], tjz[k]};
+      sums.add(fij, ti);
+      if (NEWTON_PAIR || j < nlocal) push_j<1, PLANAR>(f[j], &torque[j], fij, tj);
+    }
+    sums.give(f[i], &torque[i]);
+  }
+}
+
 // the pairs of rows collected in batches and computed several per instruction (with friction)
 template <int DASHPOT, int ATTRACT, int PLANAR, int NEWTON_PAIR>
 void PairGranHookeCohesive::packed_rows(const Rows &rows)
@@ -347,14 +413,25 @@ void PairGranHookeCohesive::packed_rows(const Rows &rows)
   const auto *_noalias const omega = (const Vec3 *) atom->omega[0];
   const double *_noalias const radius = atom->radius;
   const int *_noalias const type = atom->type;
-  const int nlocal = atom->nlocal, np1 = atom->ntypes + 1;
+  const int np1 = atom->ntypes + 1;
   const double warn = overlap_warn, coincident2 = COINCIDENT * COINCIDENT;
   const bool avx = have_avx();
   const Param *const uni = uniform >= 0 ? params + uniform : nullptr;    // see bind_kernels()
 
   // room for a full batch plus the longest possible row: the arrays stay put during the step
+  // locals: the calls in the loop (record_*) could otherwise change them for the compiler
+  const int *_noalias const ilist = list->ilist;
+  const int *_noalias const numneigh = list->numneigh;
+  int **const firstneigh = list->firstneigh;
+  auto *_noalias const f = rows.f;
+  auto *_noalias const torque = rows.torque;
   PairBatch &b = *rows.batch;
   b.reserve(PairBatch::SIZE + neighbor->oneatom + 1);
+  double *_noalias const bdelx = b.delx, *_noalias const bdely = b.dely,
+                         *_noalias const bdelz = b.delz, *_noalias const brsq = b.rsq,
+                         *_noalias const bradi = b.radi, *_noalias const bradj = b.radj;
+  int *_noalias const bi = b.i, *_noalias const bj = b.j, *_noalias const browend = b.rowend;
+  const Param **_noalias const bp = b.p;
   int n = 0, nrows = 0;
 
   // the forces of the pairs in the batch, a lane each, then their sums row by row
@@ -368,38 +445,17 @@ void PairGranHookeCohesive::packed_rows(const Rows &rows)
       check = uni
           ? packed_sse2<DASHPOT, 1, PLANAR, 1>(b, b.pad(n, 2), uni, v, omega, coincident2, warn)
           : packed_sse2<DASHPOT, 1, PLANAR, 0>(b, b.pad(n, 2), uni, v, omega, coincident2, warn);
-    int k = 0;
-    for (int row = 0; row < nrows; row++) {
-      const int i = b.i[k];
-      RowSums<1, PLANAR> sums;
-      for (; k < b.rowend[row]; k++) {
-        const int j = b.j[k];
-        if (check) {
-          const double radsum = b.radi[k] + b.radj[k];
-          if (b.rsq[k] <= coincident2 * radsum * radsum) {
-            record_coincident(i, j);    // no normal: the pair is left out
-            continue;
-          }
-          if (b.gap[k] < -warn * radsum) record_overlap(i, j, b.gap[k], radsum);
-        }
-        const double fij[3] = {b.fx[k], b.fy[k], PLANAR ? 0.0 : b.fz[k]};
-        const double ti[3] = {PLANAR ? 0.0 : b.tix[k], PLANAR ? 0.0 : b.tiy[k], b.tiz[k]};
-        const double tj[3] = {PLANAR ? 0.0 : b.tjx[k], PLANAR ? 0.0 : b.tjy[k], b.tjz[k]};
-        sums.add(fij, ti);
-        if (NEWTON_PAIR || j < nlocal) push_j<1, PLANAR>(rows.f[j], &rows.torque[j], fij, tj);
-      }
-      sums.give(rows.f[i], &rows.torque[i]);
-    }
+    scatter_batch<PLANAR, NEWTON_PAIR>(b, nrows, check, f, torque);
     n = nrows = 0;
   };
 
   for (int ii = rows.from; ii < rows.to; ii++) {
-    const int i = list->ilist[ii];
+    const int i = ilist[ii];
     const double xi[3] = {x[i].x, x[i].y, PLANAR ? 0.0 : x[i].z};
     const double radi = radius[i];
     const Param *_noalias const prow = params + type[i] * np1;
-    const int *_noalias const jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
+    const int *_noalias const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
 
     // the pairs within reach, in list order
     const int first = n;
@@ -409,18 +465,18 @@ void PairGranHookeCohesive::packed_rows(const Rows &rows)
       const double reach = radi + radj + (ATTRACT ? (uni ? uni->range : prow[type[j]].range) : 0.0);
       double del[3], rsq;
       if (!within<PLANAR>(xi, x[j], reach, del, rsq)) continue;
-      if (!uni) b.p[n] = prow + type[j];
-      b.delx[n] = del[0];
-      b.dely[n] = del[1];
-      if (!PLANAR) b.delz[n] = del[2];
-      b.rsq[n] = rsq;
-      b.radi[n] = radi;
-      b.radj[n] = radj;
-      b.i[n] = i;
-      b.j[n] = j;
+      if (!uni) bp[n] = prow + type[j];
+      bdelx[n] = del[0];
+      bdely[n] = del[1];
+      if (!PLANAR) bdelz[n] = del[2];
+      brsq[n] = rsq;
+      bradi[n] = radi;
+      bradj[n] = radj;
+      bi[n] = i;
+      bj[n] = j;
       n++;
     }
-    if (n > first) b.rowend[nrows++] = n;
+    if (n > first) browend[nrows++] = n;
     if (n >= PairBatch::SIZE) flush();
   }
   if (n) flush();

@@ -95,9 +95,10 @@ namespace GranCohesive {
           pfric = fmag * vt;
         }
       }
-      f[0] = fn * n0 + ft[0];
-      f[1] = fn * n1 + ft[1];
-      f[2] = PLANAR ? zero : fn * n2 + ft[2];
+      // without friction there is no shear force to add (not even a zero)
+      f[0] = FRICTION ? fn * n0 + ft[0] : fn * n0;
+      f[1] = FRICTION ? fn * n1 + ft[1] : fn * n1;
+      f[2] = PLANAR ? zero : (FRICTION ? fn * n2 + ft[2] : fn * n2);
 
       // torques about the middle of the overlap or gap: -(R + gap/2) n x F_t on i and on j
       ti[0] = ti[1] = ti[2] = tj[0] = tj[1] = tj[2] = zero;
