@@ -1,10 +1,14 @@
 # Build the LAMMPS plugin grancohesiveplugin.so (pair_style gran/hooke/cohesive)
-# against a LAMMPS source tree, and its tests against a LAMMPS build.
+# against a LAMMPS source tree, and its tests against a LAMMPS build of the same version.
 #
-#   cmake -S . -B build -DLAMMPS_SOURCE_DIR=/path/to/lammps        # tree (or its src/)
-#   cmake -S . -B build -DLAMMPS_BINARY_DIR=/path/to/lammps/build   # a CMake build of LAMMPS
+#   cmake -S . -B build -DLAMMPS_BINARY_DIR=/path/to/lammps/build   # a CMake build of LAMMPS:
+#                                                                   # its source tree and library
+#   cmake -S . -B build -DLAMMPS_SOURCE_DIR=/path/to/lammps        # tree (or its src/): the
+#                        plugin; the tests if a build of the same version is found
 #
-# With neither, the host LAMMPS that tools/setup caches is used.
+# With neither, the host LAMMPS 4 Feb 2025 that tools/setup caches is used.  A source tree and
+# a build of different versions is an error.  `cmake --install build --prefix P` installs the
+# plugin into P/lib/lammps/plugins (see the end of this file).
 cmake_minimum_required(VERSION 3.16)
 project(grancohesive VERSION 0.1 LANGUAGES CXX)
 
