@@ -22,8 +22,10 @@ function(add_peer_deck name deck)
       --workdir ${CMAKE_CURRENT_BINARY_DIR}/peer/${test} --np ${np} ${ARGN})
     # ranks waiting for a message yield the core: on a machine busy with other jobs a
     # busy-polling rank starves its partner (deposit on 2 ranks: 90 s against 42 s)
+    # The timeout is for a hang: under a competing load at nice 19 the 2-rank decks ran out of
+    # 900 s (doc/testing.md)
     set_tests_properties(${test} PROPERTIES ENVIRONMENT "${test_env};OMPI_MCA_mpi_yield_when_idle=1"
-      LABELS peer TIMEOUT 900)
+      LABELS peer TIMEOUT 3600)
     needs_skip(${test} "${prefix_packages}")
   endforeach()
 endfunction()
