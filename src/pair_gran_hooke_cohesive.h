@@ -12,6 +12,8 @@
 #include "pair.h"
 #include "pair_gran_hooke_cohesive_lanes.h"
 
+#include <utility>
+
 namespace LAMMPS_NS {
 
 class PairGranHookeCohesive : public Pair {
@@ -104,9 +106,10 @@ class PairGranHookeCohesive : public Pair {
   template <int PLANAR, int NEWTON_PAIR>
   void scatter_batch(const PairBatch &, int, bool, GranCohesive::Vec3 *, GranCohesive::Vec3 *);
   template <class Sink> void kernel_table(Kernel<Sink> *);
-  template <int PLANAR, class Sink> void kernel_table_for(Kernel<Sink> *);
-  template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, class Sink>
-  void kernel_row(Kernel<Sink> *);
+  template <int PLANAR, class Sink, int... TERMS>
+  void kernel_rows(Kernel<Sink> *, int, std::integer_sequence<int, TERMS...>);
+  template <int TERMS, int PLANAR, class Sink, int... K>
+  void kernel_row(Kernel<Sink> *, std::integer_sequence<int, K...>);
 };
 
 }    // namespace LAMMPS_NS

@@ -23,6 +23,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -485,57 +486,34 @@ void PairGranHookeCohesive::packed_rows(const Rows &rows)
 
 /* ---------------------------------------------------------------------- */
 
-template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, class Sink>
-void PairGranHookeCohesive::kernel_row(Kernel<Sink> *table)
+/* the kernel table: entry special*4 + evflag*2 + newton (kernel_index()) of the terms in
+   use (dashpot*4 + attraction*2 + friction) and the dimension (2D: the planar kernels),
+   every combination an instantiation of eval() */
+
+template <int TERMS, int PLANAR, class Sink, int... K>
+void PairGranHookeCohesive::kernel_row(Kernel<Sink> *table, std::integer_sequence<int, K...>)
 {
-  using P = PairGranHookeCohesive;
-  table[0] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 0, 0, Sink>;
-  table[1] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 1, 0, Sink>;
-  table[2] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 0, 0, Sink>;
-  table[3] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 1, 0, Sink>;
-  table[4] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 0, 1, Sink>;
-  table[5] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 0, 1, 1, Sink>;
-  table[6] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 0, 1, Sink>;
-  table[7] = &P::eval<DASHPOT, ATTRACT, FRICTION, PLANAR, 1, 1, 1, Sink>;
+  ((table[K] = &PairGranHookeCohesive::eval<(TERMS >> 2) & 1, (TERMS >> 1) & 1, TERMS & 1, PLANAR,
+                                            (K >> 1) & 1, K & 1, (K >> 2) & 1, Sink>),
+   ...);
 }
 
-// the kernels for the terms in use and the dimension (2D: the planar kernels)
+template <int PLANAR, class Sink, int... TERMS>
+void PairGranHookeCohesive::kernel_rows(Kernel<Sink> *table, int terms,
+                                        std::integer_sequence<int, TERMS...>)
+{
+  ((terms == TERMS ? kernel_row<TERMS, PLANAR>(table, std::make_integer_sequence<int, 8>())
+                   : void()),
+   ...);
+}
+
 template <class Sink> void PairGranHookeCohesive::kernel_table(Kernel<Sink> *table)
 {
+  const int terms = dashpot_on * 4 + attract_on * 2 + friction_on;
   if (domain->dimension == 2)
-    kernel_table_for<1>(table);
+    kernel_rows<1>(table, terms, std::make_integer_sequence<int, 8>());
   else
-    kernel_table_for<0>(table);
-}
-
-template <int PLANAR, class Sink> void PairGranHookeCohesive::kernel_table_for(Kernel<Sink> *table)
-{
-  switch (dashpot_on * 4 + attract_on * 2 + friction_on) {
-    case 0:
-      kernel_row<0, 0, 0, PLANAR>(table);
-      break;
-    case 1:
-      kernel_row<0, 0, 1, PLANAR>(table);
-      break;
-    case 2:
-      kernel_row<0, 1, 0, PLANAR>(table);
-      break;
-    case 3:
-      kernel_row<0, 1, 1, PLANAR>(table);
-      break;
-    case 4:
-      kernel_row<1, 0, 0, PLANAR>(table);
-      break;
-    case 5:
-      kernel_row<1, 0, 1, PLANAR>(table);
-      break;
-    case 6:
-      kernel_row<1, 1, 0, PLANAR>(table);
-      break;
-    default:
-      kernel_row<1, 1, 1, PLANAR>(table);
-      break;
-  }
+    kernel_rows<0>(table, terms, std::make_integer_sequence<int, 8>());
 }
 
 }    // namespace LAMMPS_NS
