@@ -224,7 +224,7 @@ void PairGranHookeCohesive::coeff(int narg, char **arg)
 void PairGranHookeCohesive::init_style()
 {
   if (!atom->radius_flag)
-    error->all(FLERR, "Pair gran/hooke/cohesive requires per-atom radius (atom_style sphere)");
+    error->all(FLERR, "Pair gran/hooke/cohesive: requires per-atom radius (atom_style sphere)");
 
   // a plain (not size-based) half list: its cutoff per type pair covers
   // max(R_i) + max(R_j) + range, so pairs closing in from beyond the skin
@@ -414,11 +414,11 @@ void PairGranHookeCohesive::update_terms()
 
   if (friction_on && (!atom->omega_flag || !atom->torque_flag))
     error->all(FLERR,
-               "Pair gran/hooke/cohesive with shear friction (gammas and mu) requires "
+               "Pair gran/hooke/cohesive: shear friction (gammas and mu) requires "
                "per-atom omega and torque (atom_style sphere)");
   if ((dashpot_on || friction_on) && !comm->ghost_velocity)
     error->all(FLERR,
-               "Pair gran/hooke/cohesive with gamman or gammas requires ghost atoms to "
+               "Pair gran/hooke/cohesive: gamman or gammas requires ghost atoms to "
                "store velocities: use comm_modify vel yes");
   bind_kernels();
   if (sized) update_growth();
