@@ -272,6 +272,22 @@ TEST(Growth, EachAtomHalfTheSlack)
   EXPECT_NE(msg.find("beyond the largest radius 1.5 the neighbor cutoff"), std::string::npos) << msg;
 }
 
+TEST(Growth, CutoffSurvivesARestart)
+{
+  const std::string file = testing::TempDir() + "cutoff_restart.bin";
+  {
+    Lammps L;
+    two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {1.9, 0, 0});
+    L.cmds({"pair_style gran/hooke/cohesive cutoff 3.25 overlap/warn 0.4", "pair_coeff * * kn 1e3",
+            "run 0 post no", "write_restart " + file});
+    EXPECT_DOUBLE_EQ(L.lmp->force->pair->cutforce, 3.25);
+  }
+  Lammps L;
+  L.cmds({"read_restart " + file, "run 0 post no"});
+  EXPECT_DOUBLE_EQ(L.lmp->force->pair->cutforce, 3.25);
+  std::remove(file.c_str());
+}
+
 /* ---------------------------------------------------------------------- */
 // neighbor multi with collections finds every pair neighbor bin finds
 
