@@ -48,7 +48,8 @@ constexpr double DT_WARN = 0.1;
 PairGranHookeCohesive::PairGranHookeCohesive(LAMMPS *lmp) : Pair(lmp)
 {
   writedata = 1;
-  finitecutflag = 1;    // atom2cut(), radii2cut(): neighbor multi with collection/interval
+  // finitecutflag stays 0: the cutoffs are per type pair (the largest radii plus range), so
+  // neighbor multi sorts types into collections by them, with collection/type or /interval
 
   nextra = NSTATS;
   pvector = new double[nextra];
@@ -57,10 +58,9 @@ PairGranHookeCohesive::PairGranHookeCohesive(LAMMPS *lmp) : Pair(lmp)
   svector = new double[single_extra];
 
   for (auto &c : coeffs) c = nullptr;
-  maxrad = minmass = growth = typerange = nullptr;
+  maxrad = minmass = growth = nullptr;
   cutinit = nullptr;
   handled = nullptr;
-  maxrange = 0.0;
   cutoff_min = 0.0;
   overlap_warn = 0.25;
   overlap_warned = 0;
@@ -86,7 +86,6 @@ PairGranHookeCohesive::~PairGranHookeCohesive()
     memory->destroy(minmass);
     memory->destroy(growth);
     memory->destroy(cutinit);
-    memory->destroy(typerange);
     memory->destroy(handled);
   }
   memory->destroy(params);
@@ -107,10 +106,9 @@ void PairGranHookeCohesive::allocate()
   memory->create(minmass, np1, "pair:minmass");
   memory->create(growth, np1, "pair:growth");
   memory->create(cutinit, np1, np1, "pair:cutinit");
-  memory->create(typerange, np1, "pair:typerange");
   memory->create(handled, np1, "pair:handled");
   for (int i = 0; i < np1; i++) {
-    maxrad[i] = growth[i] = typerange[i] = 0.0;
+    maxrad[i] = growth[i] = 0.0;
     minmass[i] = BIG;
     handled[i] = 0;
     for (int j = 0; j < np1; j++) {
@@ -260,19 +258,12 @@ void PairGranHookeCohesive::init_style()
   for (int k = 0; k < np1 * np1; k++) params[k] = {0.0, 0.0, 0.0, 0.0, 0.0};
   for (int i = 0; i < np1; i++) handled[i] = 0;
   check_pair_modify();
-  maxrange = 0.0;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++)
       if (setflag[i][j] || (setflag[i][i] && setflag[j][j])) {
         mix(i, j);
         handled[i] = handled[j] = 1;
-        maxrange = MAX(maxrange, coeffs[RANGE][i][j]);
       }
-  for (int i = 1; i <= ntypes; i++) {
-    typerange[i] = 0.0;
-    for (int j = 1; j <= ntypes; j++)
-      if (handled[i] && handled[j]) typerange[i] = MAX(typerange[i], coeffs[RANGE][i][j]);
-  }
 
   // a range beyond the box is no short-range attraction (and LAMMPS's bins would fail)
   const double *prd = domain->prd;
@@ -361,21 +352,6 @@ void PairGranHookeCohesive::setup()
 {
   sized = 1;
   update_growth();
-}
-
-/* ----------------------------------------------------------------------
-   neighbor multi with collection/interval: an atom's interaction reach, and
-   the reach of two atoms of the given radii
-------------------------------------------------------------------------- */
-
-double PairGranHookeCohesive::atom2cut(int i)
-{
-  return 2.0 * atom->radius[i] + typerange[atom->type[i]];
-}
-
-double PairGranHookeCohesive::radii2cut(double r1, double r2)
-{
-  return r1 + r2 + maxrange;
 }
 
 /* ----------------------------------------------------------------------

@@ -27,8 +27,6 @@ class PairGranHookeCohesive : public Pair {
   void init_style() override;
   double init_one(int, int) override;
   void setup() override;
-  double atom2cut(int) override;
-  double radii2cut(double, double) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
   void write_restart_settings(FILE *) override;
@@ -59,8 +57,6 @@ class PairGranHookeCohesive : public Pair {
   double *minmass;        // smallest mass of each type, sets the contact period
   double *growth;         // how far a radius of each type may grow within the cutoff
   double **cutinit;       // cutoff of each type pair the neighbor lists were sized for
-  double maxrange;        // largest range of any type pair, at init (radii2cut)
-  double *typerange;      // largest range of each type with any type, at init (atom2cut)
   int *handled;           // 1 for a type this style has a type pair for (not all under hybrid)
   double cutoff_min;      // pair_style cutoff: the smallest cutoff of every type pair
   double overlap_warn;    // warn once when an overlap exceeds this fraction of R_i + R_j

@@ -7,7 +7,6 @@
 #include "neighbor.h"
 
 #include <regex>
-#include <type_traits>
 
 using namespace grancoh_test;
 
@@ -342,30 +341,6 @@ TEST(NeighborMulti, CollectionsFindEveryPair)
   }
 }
 
-// LAMMPS 4 Feb 2025 asks the pair style for the cutoffs of neighbor multi's finite-size
-// collections (Pair::atom2cut, Pair::radii2cut); 4 Jul 2026 has no such hooks and takes the
-// radii plus the skin.  Whether Pair has them is found from the headers themselves.
-template <class P, class = void> struct HasAtom2cut : std::false_type {};
-template <class P>
-struct HasAtom2cut<P, std::void_t<decltype(std::declval<P &>().atom2cut(0))>> : std::true_type {};
-
-template <class P> void expect_atom_cutoffs(Lammps &L, P *pair)
-{
-  if constexpr (HasAtom2cut<P>::value) {
-    const int i = L.local_index(1);
-    EXPECT_DOUBLE_EQ(pair->atom2cut(i), 2.0 * L.lmp->atom->radius[i] + 0.05);
-    EXPECT_DOUBLE_EQ(pair->radii2cut(1.0, 0.6), 1.65);
-  } else {
-    GTEST_SKIP() << "LAMMPS " << L.lmp->version << " has no Pair::atom2cut and Pair::radii2cut";
-  }
-}
-
-TEST(NeighborMulti, AtomCutoffs)
-{
-  Lammps L;
-  polydisperse_packing(L, {"neighbor 0.3 bin"});
-  expect_atom_cutoffs(L, L.lmp->force->pair);
-}
 
 /* ---------------------------------------------------------------------- */
 // input a user gets wrong, and pair_modify settings
