@@ -174,6 +174,16 @@ struct PairGranHookeCohesive::PlainSink {
 
 namespace GranCohesive {
 #if GRANCOH_PACKED
+  // coefficient c of the pairs in the lanes: *uni's broadcast (UNIFORM) or gathered per pair.
+  // Always inlined (no lambda): a P4 passed to or from a function compiled without AVX breaks
+  // the calling convention where the compiler does not inline it (a Debug build)
+  template <class V, int UNIFORM>
+  __attribute__((always_inline)) inline V lane_coeff(const Param *uni, const Param *const *pk,
+                                                     double Param::*c)
+  {
+    return UNIFORM ? V::all(uni->*c) : V::gather(pk, c);
+  }
+
   /* the contacts of the n pairs of a batch (n a multiple of the lanes of V), stored in its
    output arrays; returns true if a pair needs the coincidence or overlap check.  UNIFORM:
    every pair has the coefficients *uni (b.p is not read).  Always inlined, so that it takes
@@ -197,11 +207,10 @@ namespace GranCohesive {
     double *_noalias const gap = b.gap;
     for (int k = 0; k < n; k += V::LANES) {
       const Param *const *const pk = ps + k;
-      auto coeff = [&](double Param::*c) {
-        return UNIFORM ? V::all(uni->*c) : V::gather(pk, c);
-      };
-      const LaneCoeffs<V> c{coeff(&Param::kn), coeff(&Param::gamman), coeff(&Param::gammas),
-                            coeff(&Param::mu)};
+      const LaneCoeffs<V> c{lane_coeff<V, UNIFORM>(uni, pk, &Param::kn),
+                            lane_coeff<V, UNIFORM>(uni, pk, &Param::gamman),
+                            lane_coeff<V, UNIFORM>(uni, pk, &Param::gammas),
+                            lane_coeff<V, UNIFORM>(uni, pk, &Param::mu)};
       const V rsq = V::load(rsqs + k), ri = V::load(radis + k), rj = V::load(radjs + k);
       const V del[3] = {V::load(delx + k), V::load(dely + k), PLANAR ? zero : V::load(delz + k)};
       V dv[3], w[3];
