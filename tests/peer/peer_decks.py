@@ -31,11 +31,14 @@ touching pairs).
 
 The difference of two thermo rows is the largest over the columns (but Step, CPU,
 c_peer_contacts and --ignore) of |a - b| / max(|a|, |b|).  The chaos step is the first row
-where granular-skin or granular-ulp differs from granular by more than --rtol (1e-6).  On
+where granular-skin or granular-ulp differs from granular by more than --rtol (1e-8).  On
 every row before it (all rows if there is none) ours must agree with granular within
---rtol-ours (1e-5: ours rounds every contact force differently from granular by a few units
-in the last place, granular-ulp by one or two, so ours may run a decade of growth ahead of
-the yardsticks; in the box deck it reaches 2.5e-6 where granular-ulp has 8.5e-7), and at
+--rtol-ours (1e-6: ours rounds every contact force differently from granular by a few units
+in the last place, granular-ulp by one or two, so ours may run a row or two of growth ahead
+of the yardsticks, which grow about tenfold per 100 steps once particles collide: in the box
+deck of LAMMPS 4 Jul 2026 ours has 1.9e-8 at step 1100 where granular-ulp has 3.8e-9, and
+1.5e-5 at step 1400 where it has 1.3e-7; a threshold of 1e-6 for the chaos step let that
+row in), and at
 least one of those rows must have contacts (c_peer_contacts of granular), so that the
 comparison covers collisions.
 
@@ -204,8 +207,8 @@ def main():
     ap.add_argument("--thermo", type=int, default=100)
     ap.add_argument("--meff", default="1")
     ap.add_argument("--skin-factor", type=float, default=1.5)
-    ap.add_argument("--rtol", type=float, default=1e-6)
-    ap.add_argument("--rtol-ours", type=float, default=1e-5)
+    ap.add_argument("--rtol", type=float, default=1e-8)
+    ap.add_argument("--rtol-ours", type=float, default=1e-6)
     ap.add_argument("--ignore", action="append", default=[])
     ap.add_argument("--var", nargs=2, action="append", default=[])
     args = ap.parse_args()
