@@ -75,20 +75,26 @@ void PairGranHookeCohesiveOMP::compute(int eflag, int vflag)
 #pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag)
 #endif
   {
-    int ifrom, ito, tid;
-    loop_setup_thr(ifrom, ito, tid, inum, nthreads);
+#if defined(_OPENMP)
+    const int tid = omp_get_thread_num();
+#else
+    const int tid = 0;
+#endif
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
 
-    const Rows rows{ifrom,
-                    ito,
-                    (GranCohesive::Vec3 *) thr->get_f()[0],
-                    friction_on ? (GranCohesive::Vec3 *) thr->get_torque()[0] : nullptr,
-                    thread_batch[tid],
-                    &thread_stats[(size_t) tid * NSTATS]};
+    // rows in chunks dealt out in turn, not one block per thread: the list is in spatial order,
+    // and a system dense in one part (a pour, a compression front) would leave a thread idle.
+    // Dealt statically, so a thread count gives the same sums run after run.
+    auto *f = (GranCohesive::Vec3 *) thr->get_f()[0];
+    auto *torque = friction_on ? (GranCohesive::Vec3 *) thr->get_torque()[0] : nullptr;
     ThreadSink sink{*this, thr};
-    (this->*thread_kernel[index])(rows, sink);
+    for (int from = tid * CHUNK; from < inum; from += nthreads * CHUNK) {
+      const Rows rows{from, MIN(from + CHUNK, inum), f, torque, thread_batch[tid],
+                      &thread_stats[(size_t) tid * NSTATS]};
+      (this->*thread_kernel[index])(rows, sink);
+    }
 
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);

@@ -1,6 +1,7 @@
 // gran/hooke/cohesive/omp against the plain style: forces, torques, energy, virial and the
 // global vector with 1, 2 and 4 threads, 2D and 3D, newton on and off, on an energy step (the
-// scalar loop) and after plain steps (the packed lanes).  Needs LAMMPS's OPENMP package.
+// scalar loop) and after plain steps (the packed lanes); 729 particles, so that every thread
+// takes several chunks of rows.  Needs LAMMPS's OPENMP package.
 #include "reference_model.h"
 
 #include "comm.h"
@@ -23,7 +24,7 @@ Snapshot snapshot(int dim, const std::string &newton, int threads, bool plain_st
 {
   Lammps L;
   if (threads > 0) L.cmds({"package omp " + std::to_string(threads), "suffix omp"});
-  const auto bodies = random_cluster(L, dim, dim == 2 ? 8 : 5, 11, true, newton, 2);
+  const auto bodies = random_cluster(L, dim, dim == 2 ? 27 : 9, 11, true, newton, 2);
   L.cmds({"pair_style gran/hooke/cohesive", ALL_TERMS.pair_coeff(),
           "pair_coeff 1 2 kn 4e3 gamman 15 range 0.04 gammas 25 mu 0.4",
           "compute pp all pair gran/hooke/cohesive", "fix 1 all nve/sphere",
@@ -84,6 +85,14 @@ TEST_P(Threads, EqualThePlainStyle)
         expect_close(omp.f[k], plain.f[k], fscale, what + ": force on " + std::to_string(k + 1));
         expect_close(omp.t[k], plain.t[k], tscale, what + ": torque on " + std::to_string(k + 1));
         expect_close(omp.x[k], plain.x[k], 1.0, what + ": position of " + std::to_string(k + 1));
+      }
+      if (threads == 2) {    // the rows are dealt statically: a second run is bit for bit equal
+        const Snapshot again = snapshot(c.dim, c.newton, threads, plain_steps);
+        for (size_t k = 0; k < omp.f.size(); k++)
+          for (int d = 0; d < 3; d++) {
+            EXPECT_EQ(again.f[k][d], omp.f[k][d]) << what << ": rerun, force on " << k + 1;
+            EXPECT_EQ(again.t[k][d], omp.t[k][d]) << what << ": rerun, torque on " << k + 1;
+          }
       }
       if (!plain_steps) {
         EXPECT_NEAR(omp.pe, plain.pe, 1e-12 * std::fabs(plain.pe)) << what;
