@@ -89,10 +89,11 @@ void PairGranHookeCohesiveOMP::compute(int eflag, int vflag)
     // Dealt statically, so a thread count gives the same sums run after run.
     auto *f = (GranCohesive::Vec3 *) thr->get_f()[0];
     auto *torque = friction_on ? (GranCohesive::Vec3 *) thr->get_torque()[0] : nullptr;
+    PairBatch *batch = thread_batch[tid];
+    double *stats = &thread_stats[(size_t) tid * NSTATS];
     ThreadSink sink{*this, thr};
     for (int from = tid * CHUNK; from < inum; from += nthreads * CHUNK) {
-      const Rows rows{from, MIN(from + CHUNK, inum), f, torque, thread_batch[tid],
-                      &thread_stats[(size_t) tid * NSTATS]};
+      const Rows rows{from, MIN(from + CHUNK, inum), f, torque, batch, stats};
       (this->*thread_kernel[index])(rows, sink);
     }
 

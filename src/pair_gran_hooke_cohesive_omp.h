@@ -27,7 +27,7 @@ class PairGranHookeCohesiveOMP : public PairGranHookeCohesive, public ThrOMP {
   double memory_usage() override;
 
  protected:
-  struct ThreadSink;    // tallies energy and virial into the thread's share
+  struct ThreadSink;                   // tallies energy and virial into the thread's share
   static constexpr int CHUNK = 128;    // rows a thread takes at a time
   Kernel<ThreadSink> thread_kernel[8];
   std::vector<PairBatch *> thread_batch;    // one per thread, reused from step to step
