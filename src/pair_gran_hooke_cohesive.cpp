@@ -70,6 +70,12 @@ PairGranHookeCohesive::PairGranHookeCohesive(LAMMPS *lmp) : Pair(lmp)
   for (auto &k : kernel) k = nullptr;
   batch = new PairBatch;
   uniform = -1;
+
+  dissipation_flag = 0;
+  dissipation = nullptr;
+  nmax_dissipation = 0;
+  dissipation_step = -1;
+  comm_reverse = 2;    // the dashpot and friction columns of ghosts (newton on)
 }
 
 /* ---------------------------------------------------------------------- */
@@ -89,6 +95,7 @@ PairGranHookeCohesive::~PairGranHookeCohesive()
     memory->destroy(handled);
   }
   memory->destroy(params);
+  memory->destroy(dissipation);
   delete batch;
 }
 
@@ -500,7 +507,9 @@ void PairGranHookeCohesive::bind_kernels()
 
 int PairGranHookeCohesive::kernel_index() const
 {
-  return (special_on ? 4 : 0) + (evflag ? 2 : 0) + (force->newton_pair ? 1 : 0);
+  const int newton = force->newton_pair ? 1 : 0;
+  if (dissipation_flag) return 8 + (special_on ? 2 : 0) + newton;
+  return (special_on ? 4 : 0) + (evflag ? 2 : 0) + newton;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -510,16 +519,64 @@ void PairGranHookeCohesive::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   if (terms_stale) update_terms();
   for (int k = 0; k < NSTATS; k++) pvector[k] = 0.0;
+  if (dissipation_flag) dissipation_begin();
   const Rows rows{0,
                   list->inum,
                   (GranCohesive::Vec3 *) atom->f[0],
                   friction_on ? (GranCohesive::Vec3 *) atom->torque[0] : nullptr,
                   batch,
-                  pvector};
+                  pvector,
+                  dissipation};
   PlainSink sink{*this};
   (this->*kernel[kernel_index()])(rows, sink);
+  if (dissipation_flag) dissipation_end();
   if (vflag_fdotr) virial_fdotr_compute();
   check_point();
+}
+
+/* ----------------------------------------------------------------------
+   per-atom dissipated power, on the steps fix pair sets dissipation_flag:
+   zeroed for owned and ghost atoms before the force loop; after it the
+   ghosts' shares are added to their owners (newton on) and the sum is formed
+------------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::dissipation_begin()
+{
+  if (atom->nmax > nmax_dissipation) {
+    nmax_dissipation = atom->nmax;
+    memory->destroy(dissipation);
+    memory->create(dissipation, nmax_dissipation, NDISS, "pair:dissipation");
+  }
+  const int nall = atom->nlocal + atom->nghost;
+  if (nall) memset(&dissipation[0][0], 0, sizeof(double) * nall * NDISS);
+}
+
+void PairGranHookeCohesive::dissipation_end()
+{
+  if (force->newton_pair) comm->reverse_comm(this);
+  for (int i = 0; i < atom->nlocal; i++)
+    dissipation[i][DTOTAL] = dissipation[i][DDASHPOT] + dissipation[i][DFRICTION];
+  dissipation_step = update->ntimestep;
+}
+
+int PairGranHookeCohesive::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    buf[m++] = dissipation[i][DDASHPOT];
+    buf[m++] = dissipation[i][DFRICTION];
+  }
+  return m;
+}
+
+void PairGranHookeCohesive::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int i = 0; i < n; i++) {
+    const int j = list[i];
+    dissipation[j][DDASHPOT] += buf[m++];
+    dissipation[j][DFRICTION] += buf[m++];
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -740,15 +797,41 @@ void PairGranHookeCohesive::write_data_all(FILE *fp)
 
 void *PairGranHookeCohesive::extract(const char *str, int &dim)
 {
+  // the trigger of fix pair ... dissipation 1: set on the steps it reads the per-atom power
+  if (strcmp(str, "dissipation_flag") == 0) {
+    dim = 0;
+    return (void *) &dissipation_flag;
+  }
   dim = 2;
   for (int k = 0; k < NKEYS; k++)
     if (strcmp(str, KEYWORDS[k]) == 0) return (void *) coeffs[k];
   return nullptr;
 }
 
+/* ----------------------------------------------------------------------
+   per-atom data for fix pair: "dissipation", the power dissipated at each
+   atom (half of each of its pairs'): dashpot, shear friction and their sum.
+   Tallied only on the steps fix pair triggers, so during a run values of
+   another step would be stale: that is an error, not silently old numbers
+------------------------------------------------------------------------- */
+
+void *PairGranHookeCohesive::extract_peratom(const char *str, int &ncol)
+{
+  if (strcmp(str, "dissipation") != 0) return nullptr;
+  ncol = NDISS;
+  if (update->whichflag != 0 && dissipation_step != update->ntimestep)
+    error->all(FLERR,
+               "Pair gran/hooke/cohesive: per-atom dissipation was not computed on step {}: "
+               "give fix pair the trigger flag 1 (fix ID group pair N gran/hooke/cohesive "
+               "dissipation 1)",
+               update->ntimestep);
+  return (void *) dissipation;
+}
+
 double PairGranHookeCohesive::memory_usage()
 {
   const double np1 = atom->ntypes + 1;
   return Pair::memory_usage() + np1 * np1 * (7.0 * sizeof(double) + sizeof(int) + sizeof(Param)) +
-      np1 * (5.0 * sizeof(double) + sizeof(int)) + batch->bytes();
+      np1 * (5.0 * sizeof(double) + sizeof(int)) + batch->bytes() +
+      (double) nmax_dissipation * NDISS * sizeof(double);
 }

@@ -35,6 +35,9 @@ class PairGranHookeCohesive : public Pair {
   void write_data_all(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
   void *extract(const char *, int &) override;
+  void *extract_peratom(const char *, int &) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
   // coefficients of one type pair, packed for the force law
@@ -49,6 +52,9 @@ class PairGranHookeCohesive : public Pair {
 
   // entries of the global vector (compute pair gran/hooke/cohesive)
   enum { NPAIRS, NATTRACT, MAXOVERLAP, PDASHPOT, PFRICTION, NSTATS };
+
+  // columns of the per-atom dissipated power (fix pair ... dissipation 1)
+  enum { DDASHPOT, DFRICTION, DTOTAL, NDISS };
 
  protected:
   // user coefficients per type pair and keyword, as given or mixed; 0 means "term off"
@@ -71,11 +77,19 @@ class PairGranHookeCohesive : public Pair {
   int dashpot_on, attract_on, friction_on;    // terms simulated in this run
   int special_on;                             // special bonds may scale or exclude pairs
 
+  // per-atom dissipated power, tallied only on steps fix pair asks for (dissipation_flag)
+  int dissipation_flag;    // set by fix pair for the steps it reads the values
+  double **dissipation;    // nmax x NDISS: dashpot, friction, their sum
+  int nmax_dissipation;
+  bigint dissipation_step;    // the step the values are of, -1 before the first
+
   struct PlainSink;    // tallies energy and virial through Pair
   template <class Sink> using Kernel = void (PairGranHookeCohesive::*)(const Rows &, Sink &);
-  Kernel<PlainSink> kernel[8];    // for the active terms; index: kernel_index()
-  PairBatch *batch;               // reused from step to step
-  int uniform;                    // index in params of the coefficients of every type pair, or -1
+  // kernel_index(): special*4 + evflag*2 + newton, and 8 + special*2 + newton on dissipation steps
+  static constexpr int NKERNELS = 12;
+  Kernel<PlainSink> kernel[NKERNELS];    // for the active terms
+  PairBatch *batch;                      // reused from step to step
+  int uniform;    // index in params of the coefficients of every type pair, or -1
 
   void allocate();
   std::string keyword_line(int, int) const;    // " kn ... mu ..." of type pair i, j
@@ -91,12 +105,14 @@ class PairGranHookeCohesive : public Pair {
   void report_pending(bool);
   void record_overlap(int, int, double, double);
   void record_coincident(int, int);
+  void dissipation_begin();
+  void dissipation_end();
 
   template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, int EVFLAG, int NEWTON_PAIR,
-            int SPECIAL, class Sink>
+            int SPECIAL, int DISSIPATION, class Sink>
   void eval(const Rows &, Sink &);
   template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, int EVFLAG, int NEWTON_PAIR,
-            int SPECIAL, class Sink>
+            int SPECIAL, int DISSIPATION, class Sink>
   void scalar_rows(const Rows &, Sink &);
   template <int DASHPOT, int ATTRACT, int PLANAR, int NEWTON_PAIR> void packed_rows(const Rows &);
   template <int PLANAR, int NEWTON_PAIR>

@@ -153,12 +153,14 @@ struct PairGranHookeCohesive::PairBatch {
 };
 
 // one driver's share of the force loop: rows [from, to) of the neighbor list, forces and
-// torques into f and torque, the global vector's sums (energy steps) into stats
+// torques into f and torque, the global vector's sums (energy steps) into stats, the per-atom
+// dissipated power (dissipation steps) into diss
 struct PairGranHookeCohesive::Rows {
   int from, to;
   GranCohesive::Vec3 *f, *torque;
   PairBatch *batch;
   double *stats;
+  double **diss;
 };
 
 // the plain style: energy and virial through Pair's tallies
@@ -260,25 +262,30 @@ namespace GranCohesive {
    Steps without energy or virial, with friction and without special bonds
    take the packed lanes; the scalar loop does the rest.  Without friction
    (one sqrt and one division per pair) collecting the pairs costs more than
-   the lanes save: 10 % more instructions in 2D and 3D, no faster in time
+   the lanes save: 10 % more instructions in 2D and 3D, no faster in time.
+   DISSIPATION (the steps fix pair reads the per-atom power) takes the scalar loop
 ------------------------------------------------------------------------- */
 
 template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, int EVFLAG, int NEWTON_PAIR,
-          int SPECIAL, class Sink>
+          int SPECIAL, int DISSIPATION, class Sink>
 void PairGranHookeCohesive::eval(const Rows &rows, Sink &sink)
 {
 #if GRANCOH_PACKED
-  if (!EVFLAG && FRICTION && !SPECIAL) {
+  if (!EVFLAG && FRICTION && !SPECIAL && !DISSIPATION) {
     packed_rows<DASHPOT, ATTRACT, PLANAR, NEWTON_PAIR>(rows);
     return;
   }
 #endif
-  scalar_rows<DASHPOT, ATTRACT, FRICTION, PLANAR, EVFLAG, NEWTON_PAIR, SPECIAL>(rows, sink);
+  scalar_rows<DASHPOT, ATTRACT, FRICTION, PLANAR, EVFLAG, NEWTON_PAIR, SPECIAL, DISSIPATION>(rows,
+                                                                                             sink);
 }
 
-// the pairs of rows one at a time; SPECIAL: special bonds scale a pair by its special_lj
+/* the pairs of rows one at a time; SPECIAL: special bonds scale a pair by its special_lj;
+   DISSIPATION: each pair gives half its dissipated power to each partner, a ghost's half
+   to the ghost (newton on: reverse communicated) or none (newton off: the rank owning the
+   ghost tallies it) */
 template <int DASHPOT, int ATTRACT, int FRICTION, int PLANAR, int EVFLAG, int NEWTON_PAIR,
-          int SPECIAL, class Sink>
+          int SPECIAL, int DISSIPATION, class Sink>
 void PairGranHookeCohesive::scalar_rows(const Rows &rows, Sink &sink)
 {
   using namespace GranCohesive;
@@ -299,6 +306,7 @@ void PairGranHookeCohesive::scalar_rows(const Rows &rows, Sink &sink)
   int **const firstneigh = list->firstneigh;
   auto *_noalias const f = rows.f;
   auto *_noalias const torque = rows.torque;
+  double **const diss = rows.diss;
   for (int ii = rows.from; ii < rows.to; ii++) {
     const int i = ilist[ii];
     const double xi[3] = {x[i].x, x[i].y, PLANAR ? 0.0 : x[i].z};
@@ -347,6 +355,17 @@ void PairGranHookeCohesive::scalar_rows(const Rows &rows, Sink &sink)
       sums.add(fij, ti);
       const bool jown = NEWTON_PAIR || j < nlocal;
       if (jown) push_j<FRICTION, PLANAR>(f[j], FRICTION ? &torque[j] : nullptr, fij, tj);
+
+      if (DISSIPATION) {
+        const double pd = DASHPOT ? 0.5 * factor * c.pdash.m : 0.0;
+        const double pf = FRICTION ? 0.5 * factor * c.pfric.m : 0.0;
+        diss[i][DDASHPOT] += pd;
+        diss[i][DFRICTION] += pf;
+        if (jown) {
+          diss[j][DDASHPOT] += pd;
+          diss[j][DFRICTION] += pf;
+        }
+      }
 
       if (EVFLAG) {
         const double evdwl = eflag_either ? factor * 0.5 * p.kn * (gap * gap - p.range * p.range)
@@ -497,13 +516,35 @@ void PairGranHookeCohesive::packed_rows(const Rows &rows)
 
 /* the kernel table: entry special*4 + evflag*2 + newton (kernel_index()) of the terms in
    use (dashpot*4 + attraction*2 + friction) and the dimension (2D: the planar kernels),
-   every combination an instantiation of eval() */
+   every combination an instantiation of eval().  Entries 8 + special*2 + newton are for the
+   steps that tally the per-atom dissipation: they share the scalar loop's tallies with energy
+   and virial (EVFLAG; Pair's tallies do nothing on a step without either), so the tally
+   costs 4 instantiations per row, not 8; terms without dashpot and friction dissipate
+   nothing and take the plain energy entries */
+
+namespace GranCohesive {
+  // the flags of kernel table entry k for the terms in use (kernel_index())
+  constexpr int entry_evflag(int k)
+  {
+    return k >= 8 ? 1 : (k >> 1) & 1;
+  }
+  constexpr int entry_special(int k)
+  {
+    return k >= 8 ? (k >> 1) & 1 : (k >> 2) & 1;
+  }
+  constexpr int entry_dissipation(int k, int terms)
+  {
+    return k >= 8 && (terms & 5) ? 1 : 0;    // only the dashpot (4) and friction (1) dissipate
+  }
+}    // namespace GranCohesive
 
 template <int TERMS, int PLANAR, class Sink, int... K>
 void PairGranHookeCohesive::kernel_row(Kernel<Sink> *table, std::integer_sequence<int, K...>)
 {
+  using namespace GranCohesive;
   ((table[K] = &PairGranHookeCohesive::eval<(TERMS >> 2) & 1, (TERMS >> 1) & 1, TERMS & 1, PLANAR,
-                                            (K >> 1) & 1, K & 1, (K >> 2) & 1, Sink>),
+                                            entry_evflag(K), K & 1, entry_special(K),
+                                            entry_dissipation(K, TERMS), Sink>),
    ...);
 }
 
@@ -511,7 +552,7 @@ template <int PLANAR, class Sink, int... TERMS>
 void PairGranHookeCohesive::kernel_rows(Kernel<Sink> *table, int terms,
                                         std::integer_sequence<int, TERMS...>)
 {
-  ((terms == TERMS ? kernel_row<TERMS, PLANAR>(table, std::make_integer_sequence<int, 8>())
+  ((terms == TERMS ? kernel_row<TERMS, PLANAR>(table, std::make_integer_sequence<int, NKERNELS>())
                    : void()),
    ...);
 }

@@ -14,11 +14,14 @@
 #include "comm.h"
 #include "fix_omp.h"
 #include "force.h"
+#include "memory.h"
 #include "neigh_list.h"
 #include "suffix.h"
 #include "timer.h"
 
 #include "omp_compat.h"
+
+#include <cstring>
 
 using namespace LAMMPS_NS;
 
@@ -42,11 +45,13 @@ PairGranHookeCohesiveOMP::PairGranHookeCohesiveOMP(LAMMPS *lmp) :
   suffix_flag |= Suffix::OMP;
   respa_enable = 0;
   for (auto &k : thread_kernel) k = nullptr;
+  nmax_thread_diss = 0;
 }
 
 PairGranHookeCohesiveOMP::~PairGranHookeCohesiveOMP()
 {
   for (auto *b : thread_batch) delete b;
+  for (auto &d : thread_diss) memory->destroy(d);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -71,6 +76,23 @@ void PairGranHookeCohesiveOMP::compute(int eflag, int vflag)
   while ((int) thread_batch.size() < nthreads) thread_batch.push_back(new PairBatch);
   thread_stats.assign((size_t) nthreads * NSTATS, 0.0);
 
+  // dissipation steps: thread 0 tallies into the style's array, the others into their own
+  // (a pair's j may be in another thread's rows), added up after the loop
+  const bool diss = dissipation_flag;
+  if (diss) {
+    dissipation_begin();
+    if (atom->nmax > nmax_thread_diss) {
+      for (auto &d : thread_diss) memory->destroy(d);
+      thread_diss.clear();
+      nmax_thread_diss = atom->nmax;
+    }
+    while ((int) thread_diss.size() < nthreads - 1) {
+      double **d = nullptr;
+      memory->create(d, nmax_thread_diss, NDISS, "pair:thread_dissipation");
+      thread_diss.push_back(d);
+    }
+  }
+
 #if defined(_OPENMP)
 #pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag)
 #endif
@@ -91,14 +113,30 @@ void PairGranHookeCohesiveOMP::compute(int eflag, int vflag)
     auto *torque = friction_on ? (GranCohesive::Vec3 *) thr->get_torque()[0] : nullptr;
     PairBatch *batch = thread_batch[tid];
     double *stats = &thread_stats[(size_t) tid * NSTATS];
+    double **tdiss = nullptr;
+    if (diss) {
+      tdiss = tid ? thread_diss[tid - 1] : dissipation;
+      if (tid && nall) memset(&tdiss[0][0], 0, sizeof(double) * nall * NDISS);
+    }
     ThreadSink sink{*this, thr};
     for (int from = tid * CHUNK; from < inum; from += nthreads * CHUNK) {
-      const Rows rows{from, MIN(from + CHUNK, inum), f, torque, batch, stats};
+      const Rows rows{from, MIN(from + CHUNK, inum), f, torque, batch, stats, tdiss};
       (this->*thread_kernel[index])(rows, sink);
     }
 
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);
+  }
+
+  if (diss) {
+    for (int t = 1; t < nthreads; t++) {
+      double **const d = thread_diss[t - 1];
+      for (int i = 0; i < nall; i++) {
+        dissipation[i][DDASHPOT] += d[i][DDASHPOT];
+        dissipation[i][DFRICTION] += d[i][DFRICTION];
+      }
+    }
+    dissipation_end();
   }
 
   // the global vector: the threads' sums, and the largest overlap of any
@@ -117,5 +155,6 @@ double PairGranHookeCohesiveOMP::memory_usage()
 {
   double bytes = memory_usage_thr() + PairGranHookeCohesive::memory_usage();
   for (const auto *b : thread_batch) bytes += b->bytes();
+  bytes += (double) thread_diss.size() * nmax_thread_diss * NDISS * sizeof(double);
   return bytes;
 }

@@ -29,9 +29,11 @@ class PairGranHookeCohesiveOMP : public PairGranHookeCohesive, public ThrOMP {
  protected:
   struct ThreadSink;                   // tallies energy and virial into the thread's share
   static constexpr int CHUNK = 128;    // rows a thread takes at a time
-  Kernel<ThreadSink> thread_kernel[8];
+  Kernel<ThreadSink> thread_kernel[NKERNELS];
   std::vector<PairBatch *> thread_batch;    // one per thread, reused from step to step
   std::vector<double> thread_stats;         // NSTATS sums per thread
+  std::vector<double **> thread_diss;       // per-atom dissipation of threads 1, 2, ...
+  int nmax_thread_diss;
 
   void bind_kernels() override;
 };

@@ -106,6 +106,12 @@ add_test(NAME test_bookkeeping_np2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPR
   $<TARGET_FILE:test_bookkeeping> --gtest_filter=Ranks.*)
 gtest_env(test_bookkeeping_np2 env)
 set_tests_properties(test_bookkeeping_np2 PROPERTIES ENVIRONMENT "${env}" LABELS unit)
+# the per-atom dissipated power (fix pair), and on 2 ranks against one process
+add_lammps_gtest(test_dissipation)
+add_test(NAME test_dissipation_np2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2
+  $<TARGET_FILE:test_dissipation> --gtest_filter=Ranks.*)
+gtest_env(test_dissipation_np2 env)
+set_tests_properties(test_dissipation_np2 PROPERTIES ENVIRONMENT "${env}" LABELS unit)
 
 # deck-level tests: tools/lmp runs a deck, run_deck.py checks what it printed
 #   add_deck_test(<name> [NEEDS <package>]... <run_deck.py arguments>)
