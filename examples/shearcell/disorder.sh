@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The ensembles behind doc/disorder.md: the lattice, jittered, polydisperse and poured shear cells
+# at p = 1e4, v_fr = 0.5 and 5, several seeds each; one tools/sweep call per (size, v_fr,
+# kind of disorder), one run at a time.  Every call resumes (finished runs are skipped), so an
+# interrupted ensemble goes on where it stopped when this is called again with the same OUTDIR.
+#   examples/shearcell/disorder.sh [OUTDIR] [part ...]
+# parts: small (729 discs: NT 27), medium (2209: NT 47), large (5041: NT 71); default small medium.
+# The deck is copied to OUTDIR/in.shearcell on the first call and that copy is run by every
+# later call, so that edits of the deck in the checkout do not mix into one ensemble.
+# Every run first settles under the load for 50000 steps (settle), then shears.
+set -euo pipefail
+top=$(cd "$(dirname "$0")/../.." && pwd)
+out=${1:-/tmp/grancoh-disorder}; shift || true
+parts=${*:-small medium}
+seeds=${SEEDS:-1,2,3}
+sweep=$top/tools/sweep
+mkdir -p "$out"
+if [ ! -f "$out/in.shearcell" ]; then
+  cp "$top/examples/shearcell/in.shearcell" "$out/in.shearcell"
+  (cd "$top" && git log -1 --format='%H %cd' -- examples/shearcell/in.shearcell) > "$out/deck.commit" 2>/dev/null || true
+fi
+deck=$out/in.shearcell
+common=(--set p 1e4 --set settle 50000)
+
+# one size and velocity: the lattice once (it has no randomness: every seed gives the same cell),
+# then jitter, poly and poured over the seeds
+ensemble() {  # NT vfr steps outevery
+  local nt=$1 vfr=$2 steps=$3 every=$4 d=$out/NT$1_vfr$2
+  local fixed=("${common[@]}" --set NT "$nt" --set vfr "$vfr" --set steps "$steps" --set outevery "$every")
+  "$sweep" "$deck" "$d/lattice" "${fixed[@]}" --var seed 1
+  "$sweep" "$deck" "$d/jitter" "${fixed[@]}" --var jitter 0.1 --var seed "$seeds"
+  "$sweep" "$deck" "$d/poly" "${fixed[@]}" --var poly 0.1 --var seed "$seeds"
+  "$sweep" "$deck" "$d/poured" "${fixed[@]}" --set packing poured --var seed "$seeds"
+}
+
+for part in $parts; do
+  case $part in
+    small)  ensemble 27 5 150000 20; ensemble 27 0.5 400000 50 ;;
+    medium) ensemble 47 5 150000 20; ensemble 47 0.5 600000 50 ;;
+    large)  ensemble 71 5 150000 20; ensemble 71 0.5 600000 50 ;;
+    *) echo "disorder.sh: unknown part $part (small, medium, large)" >&2; exit 1 ;;
+  esac
+done
