@@ -50,3 +50,39 @@ add_deck_test(scene_shearcell_serial_mpi ${CMAKE_SOURCE_DIR}/examples/shearcell/
   --var NT 9 --var steps 3000 --var thermo 500 --same-as-np 2 --rtol 1e-7)
 set_tests_properties(scene_shearcell3d_smoke scene_shearcell_snapshots scene_shearcell_options
   scene_shearcell_serial_mpi PROPERTIES LABELS "deck;scene")
+
+# the deck's disorder options (issue 13, doc/disorder.md), on 81-disc cells of a few thousand steps
+# at most.  Defaults: the default deck, the same with jitter 0 poly 0 packing lattice settle 0
+# given, and the deck as it was before the options (git show of that commit; skipped, exit 77,
+# where the checkout has no such history) write the same wall.dat, layers.dat and thermo, byte
+# for byte, on 1 and on 2 ranks
+set(deck_before_disorder 5f3122d2c13ef832abec489f4adae5cef249f266)
+add_test(NAME scene_disorder_defaults COMMAND ${Python3_EXECUTABLE} ${scene}/check_disorder.py
+  defaults --old-commit ${deck_before_disorder})
+add_test(NAME scene_disorder_defaults_mpi COMMAND ${Python3_EXECUTABLE} ${scene}/check_disorder.py
+  defaults --np 2 --old-commit ${deck_before_disorder})
+# jitter: the same cell from the same seed (also on 2 ranks), another from another, within range,
+# no overlap; poly (2D and 3D): radii in range, wall at r, mean mass 1, mass ~ r^dim, no overlap;
+# poured (serial, and polydisperse on 2 ranks): NT^2 discs, NT on top, no overlap deeper than
+# overlap/warn after settling
+add_test(NAME scene_disorder_jitter COMMAND ${Python3_EXECUTABLE} ${scene}/check_disorder.py jitter)
+add_test(NAME scene_disorder_poly COMMAND ${Python3_EXECUTABLE} ${scene}/check_disorder.py poly)
+add_test(NAME scene_disorder_poly3d COMMAND ${Python3_EXECUTABLE} ${scene}/check_disorder.py poly --dim 3)
+add_test(NAME scene_disorder_poured COMMAND ${Python3_EXECUTABLE} ${scene}/check_disorder.py poured)
+add_test(NAME scene_disorder_poured_poly_mpi COMMAND ${Python3_EXECUTABLE} ${scene}/check_disorder.py
+  poured --np 2 --poly 0.1)
+set_tests_properties(scene_disorder_defaults scene_disorder_defaults_mpi scene_disorder_jitter
+  scene_disorder_poly scene_disorder_poly3d scene_disorder_poured scene_disorder_poured_poly_mpi
+  PROPERTIES ENVIRONMENT "${test_env}" LABELS scene TIMEOUT 1800 SKIP_RETURN_CODE 77)
+# bad values stop the deck with an error that names the variable and the value
+set(shearcell ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell)
+add_deck_test(scene_disorder_bad_jitter ${shearcell} --var jitter -0.1
+  --expect-error "ERROR: in.shearcell: jitter = -0.1: must be >= 0")
+add_deck_test(scene_disorder_bad_poly ${shearcell} --np 2 --var poly 1
+  --expect-error "ERROR: in.shearcell: poly = 1: must be in \\[0, 1\\)")
+add_deck_test(scene_disorder_bad_packing ${shearcell} --var packing heap
+  --expect-error "ERROR: in.shearcell: packing = heap: must be lattice or poured")
+add_deck_test(scene_disorder_bad_settle ${shearcell} --var settle -1
+  --expect-error "ERROR: in.shearcell: settle = -1: must be >= 0")
+set_tests_properties(scene_disorder_bad_jitter scene_disorder_bad_poly scene_disorder_bad_packing
+  scene_disorder_bad_settle PROPERTIES LABELS "deck;scene")

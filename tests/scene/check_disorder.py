@@ -1,0 +1,273 @@
+#!/usr/bin/env python3
+"""The shear cell's disorder options (examples/shearcell/in.shearcell: jitter, poly, packing,
+settle), checked on small cells.
+
+  check_disorder.py defaults [--np N] [--old-commit HASH]
+      the default deck, the deck with jitter 0 poly 0 packing lattice settle 0 given, and (with
+      --old-commit) the deck as it was at that commit (git show, into the scratch folder) write
+      the same wall.dat, layers.dat and thermo rows, byte for byte; without git or without that
+      commit (a shallow clone, a tarball) the comparison with the old deck is skipped (exit 77
+      if it was the only one asked)
+  check_disorder.py jitter   the jittered cell: the same from the same seed (and on 2 ranks),
+      another from another seed, every coordinate within jitter r of its site, no overlap
+  check_disorder.py poly [--dim 3]   radii in [r(1-P), r(1+P)], the wall at r, mean mobile mass
+      1, masses ~ r^dim, no overlap, the same on 2 ranks
+  check_disorder.py poured [--np N] [--poly P]   NT^2 discs poured, NT in the top layer, no
+      overlap deeper than overlap/warn (0.25 of R_i + R_j) after settling, no overlap warning
+
+GRANCOH_SHEARCELL_DECK runs another copy of the deck instead (a mutant).  The cells are written
+after the deck (steps 0, or a few steps) with write_dump by a wrapper deck
+that includes in.shearcell.
+"""
+import argparse
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+# GRANCOH_SHEARCELL_DECK: another copy of the deck (a mutant, to see that these checks fail)
+DECK = os.environ.get("GRANCOH_SHEARCELL_DECK") or os.path.join(TOP, "examples", "shearcell", "in.shearcell")
+sys.path.insert(0, os.path.join(TOP, "tools"))
+import lammps_run  # noqa: E402
+sys.path.insert(0, os.path.join(TOP, "tests", "decks"))
+from run_deck import finish  # noqa: E402
+
+WRAP = """include ${deck}
+write_dump all custom ${out}.atoms id type x y z radius mass modify sort id format float %.17g
+"""
+OVERLAP_WARN = 0.25    # the style's default overlap/warn, a fraction of R_i + R_j
+
+
+def run(work, variables, np_=1, deck=DECK, name="cell", wrap=True):
+    """Run the deck (through the wrapper that dumps the cell) in work; (exit code, output)."""
+    if wrap:
+        with open(os.path.join(work, "wrap.in"), "w") as f:
+            f.write(WRAP)
+        deckfile, variables = os.path.join(work, "wrap.in"), [("deck", deck)] + list(variables)
+    else:
+        deckfile = deck
+    cmd = lammps_run.command(deckfile, [("out", name)] + list(variables), np_)
+    rc, out = lammps_run.run(cmd, work, timeout=1200)
+    if rc != 0:
+        print(out[-3000:])
+    return rc, out
+
+
+def atoms(work, name="cell"):
+    """The dumped cell: a structured view {id, type, x, y, z, radius, mass} sorted by id, and
+    the box (lo, hi) per dimension."""
+    with open(os.path.join(work, name + ".atoms")) as f:
+        lines = f.read().splitlines()
+    k = lines.index(next(l for l in lines if l.startswith("ITEM: BOX BOUNDS")))
+    box = [tuple(map(float, lines[k + 1 + d].split()[:2])) for d in range(3)]
+    data = np.loadtxt(lines[k + 5:], ndmin=2)
+    cols = ("id", "type", "x", "y", "z", "radius", "mass")
+    return {c: data[:, i] for i, c in enumerate(cols)}, box
+
+
+def by_position(a):
+    """The cell as rows (type, x, y, z, radius, mass) sorted by position: create_atoms numbers
+    the atoms by rank, so two rank counts give the same cell under other IDs."""
+    rows = np.column_stack([a[c] for c in ("type", "x", "y", "z", "radius", "mass")])
+    return rows[np.lexsort((rows[:, 3], rows[:, 2], rows[:, 1]))]
+
+
+def deepest_overlap(a, box, dim):
+    """Largest (R_i + R_j - distance) / (R_i + R_j) over all pairs but wall-wall (x periodic,
+    and z in 3D); negative when no two discs touch."""
+    pos = np.column_stack([a["x"], a["y"], a["z"]])
+    lx, lz = box[0][1] - box[0][0], box[2][1] - box[2][0]
+    worst = -np.inf
+    for i in range(len(pos) - 1):
+        d = pos[i + 1:] - pos[i]
+        d[:, 0] -= lx * np.round(d[:, 0] / lx)
+        if dim == 3:
+            d[:, 2] -= lz * np.round(d[:, 2] / lz)
+        dist = np.sqrt((d ** 2).sum(axis=1))
+        rsum = a["radius"][i + 1:] + a["radius"][i]
+        rel = (rsum - dist) / rsum
+        rel[(a["type"][i + 1:] == 2) & (a["type"][i] == 2)] = -np.inf
+        worst = max(worst, rel.max())
+    return worst
+
+
+def check(failures, ok, message):
+    print(("ok   " if ok else "FAIL ") + message)
+    if not ok:
+        failures.append(message)
+
+
+def read(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+def defaults(args):
+    failures = []
+    base = [("NT", 9), ("steps", 3000), ("thermo", 500), ("outevery", 50), ("layerevery", 500)]
+    explicit = base + [("jitter", 0), ("poly", 0), ("packing", "lattice"), ("settle", 0)]
+    outputs = {}
+    with lammps_run.scratch() as work:
+        decks = [("default", DECK, base), ("explicit", DECK, explicit)]
+        old_reason = None
+        if args.old_commit:
+            try:
+                text = subprocess.run(["git", "-C", TOP, "show",
+                                       f"{args.old_commit}:examples/shearcell/in.shearcell"],
+                                      stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                      timeout=60, check=True).stdout
+                old = os.path.join(work, "in.shearcell.old")
+                with open(old, "w") as f:
+                    f.write(text)
+                decks.append((f"deck at {args.old_commit[:10]}", old, base))
+            except (OSError, subprocess.SubprocessError) as e:
+                old_reason = f"no deck at commit {args.old_commit} ({e}): not compared"
+                print("SKIP", old_reason)
+        for name, deck, variables in decks:
+            sub = os.path.join(work, name.split()[0])
+            os.makedirs(sub)
+            rc, out = run(sub, variables, args.np, deck=deck, wrap=False)
+            check(failures, rc == 0, f"{name} deck runs on {args.np} rank(s)")
+            if rc:
+                return finish(failures)
+            outputs[name] = {"wall.dat": read(os.path.join(sub, "cell.wall.dat")),
+                             "layers.dat": read(os.path.join(sub, "cell.layers.dat")),
+                             "thermo": repr(lammps_run.thermo(out)).encode()}
+    ref = outputs["default"]
+    nlines = ref["wall.dat"].count(b"\n")
+    print(f"default: {ref['thermo'].count(b'[') - 1} thermo rows, {nlines} lines of wall.dat")
+    for name, got in outputs.items():
+        if name == "default":
+            continue
+        for what in ref:
+            check(failures, got[what] == ref[what], f"{what} of the {name} deck is the default's, byte for byte")
+    if old_reason and len(outputs) == 1:
+        return 77
+    return finish(failures)
+
+
+def jitter(args):
+    failures = []
+    amp = 0.1
+    base = [("NT", 9), ("steps", 0), ("jitter", amp)]
+    with lammps_run.scratch() as work:
+        cells = {}
+        for name, variables, np_ in [("a", base + [("seed", 11)], 1), ("a2", base + [("seed", 11)], 1),
+                                     ("b", base + [("seed", 12)], 1), ("a_np2", base + [("seed", 11)], 2),
+                                     # the same sites (spacing s = 1 + sqrt(2) 0.1) without the jitter
+                                     ("sites", [("NT", 9), ("steps", 0), ("poly", math.sqrt(2) * amp)], 1)]:
+            rc, _ = run(work, variables, np_, name=name)
+            check(failures, rc == 0, f"cell {name} ({np_} rank(s)) is made")
+            if rc:
+                return finish(failures)
+            cells[name] = atoms(work, name)
+    a, box = cells["a"]
+    check(failures, np.array_equal(by_position(a), by_position(cells["a2"][0])),
+          "the same seed gives the same cell, bit for bit")
+    check(failures, np.array_equal(by_position(a), by_position(cells["a_np2"][0])),
+          "the same seed on 2 ranks gives the same cell, bit for bit")
+    b = cells["b"][0]
+    moved = np.abs(a["x"] - b["x"]) + np.abs(a["y"] - b["y"])
+    check(failures, (moved[a["type"] != 2] > 1e-6).mean() > 0.9,
+          f"another seed moves {100 * (moved[a['type'] != 2] > 1e-6).mean():.0f} % of the mobile discs elsewhere")
+    sites = cells["sites"][0]
+    # IDs are the same on one rank: the displacement of each disc from its site
+    dx, dy = a["x"] - sites["x"], a["y"] - sites["y"]
+    mob = a["type"] != 2
+    check(failures, np.abs(dx[mob]).max() <= amp + 1e-9 and np.abs(dy[mob]).max() <= amp + 1e-9,
+          f"every coordinate within jitter r = {amp} of its site (largest {max(np.abs(dx[mob]).max(), np.abs(dy[mob]).max()):.4f})")
+    check(failures, np.abs(dx[mob]).max() > 0.8 * amp and np.abs(dy[mob]).max() > 0.8 * amp,
+          "the displacements fill the range (largest beyond 0.8 jitter r)")
+    check(failures, abs(dx[mob].mean()) < 0.2 * amp and abs(dy[mob].mean()) < 0.2 * amp,
+          f"mean displacement near 0 ({dx[mob].mean():.4f}, {dy[mob].mean():.4f})")
+    check(failures, np.array_equal(dx[~mob], 0 * dx[~mob]) and np.array_equal(dy[~mob], 0 * dy[~mob]),
+          "the wall stays on its sites")
+    worst = deepest_overlap(a, box, 2)
+    check(failures, worst < 0, f"no two discs overlap at the start (closest: {worst:.4f} of R_i + R_j)")
+    return finish(failures)
+
+
+def poly(args):
+    failures = []
+    P, dim = 0.2, args.dim
+    base = [("NT", 9 if dim == 2 else 5), ("steps", 0), ("poly", P), ("dim", dim), ("NZ", 3)]
+    with lammps_run.scratch() as work:
+        cells = {}
+        for name, np_ in [("p", 1), ("p_np2", 2)]:
+            rc, _ = run(work, base, np_, name=name)
+            check(failures, rc == 0, f"the polydisperse cell is made on {np_} rank(s)")
+            if rc:
+                return finish(failures)
+            cells[name] = atoms(work, name)
+    a, box = cells["p"]
+    mob = a["type"] != 2
+    r, m = a["radius"][mob], a["mass"][mob]
+    check(failures, r.min() >= 1 - P and r.max() <= 1 + P,
+          f"radii in [{1 - P}, {1 + P}]: {r.min():.4f} .. {r.max():.4f}")
+    check(failures, r.min() < 1 - 0.8 * P and r.max() > 1 + 0.8 * P, "the radii fill the range")
+    check(failures, abs(r.mean() - 1) < 3 * P / math.sqrt(3 * len(r)),
+          f"mean radius {r.mean():.4f} (1 within 3 standard errors)")
+    check(failures, np.all(a["radius"][~mob] == 1.0) and np.all(a["mass"][~mob] == 1.0),
+          "the wall keeps r = 1 and m = 1")
+    check(failures, abs(m.mean() - 1) < 1e-12, f"mean mobile mass 1 (off by {m.mean() - 1:.1e})")
+    # one density, up to the deck's rounding of r^dim to 2^-30 (which makes the mean exact)
+    ratio = m / r ** dim
+    check(failures, np.ptp(ratio) < 4 * 2.0 ** -30 * ratio.mean(),
+          f"mass ~ r^{dim}: one density to 2^-30 (relative spread {np.ptp(ratio) / ratio.mean():.1e})")
+    check(failures, np.array_equal(by_position(a), by_position(cells["p_np2"][0])),
+          "the same cell on 2 ranks, bit for bit")
+    worst = deepest_overlap(a, box, dim)
+    check(failures, worst < 0, f"no two discs overlap at the start (closest: {worst:.4f} of R_i + R_j)")
+    return finish(failures)
+
+
+def poured(args):
+    failures = []
+    NT = 9
+    variables = [("NT", NT), ("steps", 500), ("thermo", 100), ("packing", "poured"), ("poly", args.poly)]
+    with lammps_run.scratch() as work:
+        rc, out = run(work, variables, args.np, name="poured")
+        check(failures, rc == 0, f"the poured cell is made and sheared on {args.np} rank(s)")
+        if rc:
+            return finish(failures)
+        a, box = atoms(work, "poured")
+    print("\n".join(l for l in out.splitlines() if l.startswith("in.shearcell:")))
+    mob = a["type"] != 2
+    check(failures, mob.sum() == NT * NT and (~mob).sum() == NT,
+          f"{mob.sum()} mobile discs ({NT * NT} asked) on {(~mob).sum()} wall discs")
+    check(failures, (a["type"] == 3).sum() == NT, f"{(a['type'] == 3).sum()} discs in the top layer ({NT} asked)")
+    # the top layer: the highest disc of each column
+    cols = np.minimum(np.floor((a["x"] - box[0][0]) / (box[0][1] - box[0][0]) * NT), NT - 1)
+    top = [a["y"][mob & (cols == c)].max() for c in range(NT)]
+    tops = np.sort(a["y"][a["type"] == 3])
+    check(failures, np.all(np.abs(np.sort(top) - tops) < 0.5),
+          "the top layer is (still, within 0.5 r) the highest disc of each column")
+    r = a["radius"][mob]
+    P = args.poly
+    check(failures, r.min() >= 1 - P - 1e-12 and r.max() <= 1 + P + 1e-12, f"radii in [{1 - P}, {1 + P}]")
+    check(failures, abs(a["mass"][mob].mean() - 1) < 1e-12, "mean mobile mass 1")
+    worst = deepest_overlap(a, box, 2)
+    check(failures, worst < OVERLAP_WARN,
+          f"deepest overlap {worst:.4f} of R_i + R_j, below overlap/warn {OVERLAP_WARN}")
+    check(failures, "overlap" not in out.lower().replace("overlap/warn", ""),
+          "no overlap warning from the style")
+    check(failures, a["y"][mob].min() > 0.5, "no disc fell through the wall")
+    return finish(failures)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("what", choices=("defaults", "jitter", "poly", "poured"))
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--dim", type=int, default=2)
+    ap.add_argument("--poly", type=float, default=0.0)
+    ap.add_argument("--old-commit")
+    args = ap.parse_args()
+    return {"defaults": defaults, "jitter": jitter, "poly": poly, "poured": poured}[args.what](args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
