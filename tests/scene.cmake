@@ -1,7 +1,8 @@
 # The paper's shear cell (examples/shearcell) and its analysis (tools/stickslip.py): label scene
 set(scene ${CMAKE_CURRENT_SOURCE_DIR}/scene)
 
-# the analysis on synthetic sawtooth, ringing, noise and friction-law signals
+# the analysis on synthetic sawtooth, ringing, noise and friction-law signals; ensembles over
+# seeds (mean, standard error, per-seed values), the power-law fit and the figures' error bars
 add_test(NAME scene_stickslip_synthetic COMMAND ${Python3_EXECUTABLE} ${scene}/test_stickslip.py -v)
 set_tests_properties(scene_stickslip_synthetic PROPERTIES ENVIRONMENT "${test_env}" LABELS scene)
 

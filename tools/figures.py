@@ -7,7 +7,13 @@
         horizontal velocity of each row against time, stacked by row (figure 5)
   tools/figures.py friction TABLE.csv -o fig6.png
         mean shear stress against pressure per v_fr, with the fit a + b p (figure 6);
-        rows with cell_ok = 0 (the slab left the wall) are drawn grey and not fitted
+        rows with cell_ok = 0 (the slab left the wall) are drawn grey and not fitted; from a
+        tools/stickslip.py --ensemble CSV, error bars (the standard error over seeds) where
+        a row averages several seeds
+  tools/figures.py ensemble ENSEMBLE.csv [...] --x N --y period [--by jitter --by poly ...]
+        -o law.png    a quantity against the size, log-log, one series per value of the --by
+        columns (e.g. the kind and amount of disorder), error bars where several seeds exist,
+        and the power law c x^a fitted to each series (tools/stickslip.py fit_power)
   tools/figures.py snapshots A.png B.png ... -o fig2.png [--titles ...]
         snapshots side by side (figure 2)
 """
@@ -102,7 +108,9 @@ def friction(args):
         sel = [r for r in rows if r["vfr"] == vfr]
         p = np.array([float(r["p"]) for r in sel])
         tau = np.array([float(r[args.y]) for r in sel])
-        ax.plot(p, tau, marker, ms=8, mfc="none" if marker == "o" else None, label=f"v_fr = {vfr}")
+        err = error_bars(sel, args.y)
+        ax.errorbar(p, tau, yerr=err, fmt=marker, ms=8, capsize=3,
+                    mfc="none" if marker == "o" else None, label=f"v_fr = {vfr}")
     p_all = np.array([float(r["p"]) for r in rows])
     tau_all = np.array([float(r[args.y]) for r in rows])
     fit = stickslip.fit_friction(p_all, tau_all)
@@ -113,6 +121,58 @@ def friction(args):
     ax.set_yscale("log")
     ax.set_xlabel("pressure p on the top row")
     ax.set_ylabel("mean wall shear stress over whole cycles")
+    ax.legend(fontsize=8)
+    ax.grid(True, which="both", lw=0.3)
+    fig.tight_layout()
+    fig.savefig(args.output, dpi=args.dpi)
+
+
+def error_bars(rows, y):
+    """The standard errors of column y (y_se, from tools/stickslip.py --ensemble) where a row
+    averages several seeds, 0 elsewhere; None for a table without them."""
+    if not rows or y + "_se" not in rows[0]:
+        return None
+    err = np.array([float(r[y + "_se"]) if r[y + "_se"] not in ("", "nan") else 0.0 for r in rows])
+    return err if np.any(err > 0) else None
+
+
+def series_label(row, by):
+    parts = [f"{k} {row[k]}" for k in by if row.get(k) not in (None, "", "0", "lattice")]
+    return ", ".join(parts) or "lattice"
+
+
+def ensemble(args):
+    rows = []
+    for table in args.tables:
+        rows += list(csv.DictReader(open(table)))
+    rows = [r for r in rows if r.get(args.y) not in (None, "", "nan")
+            and all(r.get(c) == v for c, v in args.where)]
+    fig, ax = plt.subplots(figsize=(6.5, 5))
+    labels = sorted({series_label(r, args.by) for r in rows}, key=lambda s: (s != "lattice", s))
+    for label, marker in zip(labels, "osd^v<>p*h"):
+        sel = sorted([r for r in rows if series_label(r, args.by) == label], key=lambda r: float(r[args.x]))
+        x = np.array([float(r[args.x]) for r in sel])
+        y = np.array([float(r[args.y]) for r in sel])
+        err = error_bars(sel, args.y)
+        fit = stickslip.fit_power(x, y, err if err is not None and np.all(err > 0) else None)
+        text = label if fit["points"] < 2 else \
+            f"{label}: a = {fit['a']:.2f}" + (f" +- {fit['a_se']:.2f}" if np.isfinite(fit["a_se"]) else "")
+        line = ax.errorbar(x, y, yerr=err, fmt=marker, ms=7, capsize=3, mfc="none", label=text)
+        if fit["points"] >= 2:
+            grid = np.logspace(np.log10(x.min()), np.log10(x.max()), 50)
+            ax.plot(grid, fit["c"] * grid ** fit["a"], "-", lw=0.8, color=line[0].get_color())
+    if args.reference:    # the paper's law through the lattice's smallest point, for the eye
+        ref = [r for r in rows if series_label(r, args.by) == "lattice"] or rows
+        r0 = min(ref, key=lambda r: float(r[args.x]))
+        x0, y0 = float(r0[args.x]), float(r0[args.y])
+        grid = np.logspace(np.log10(min(float(r[args.x]) for r in rows)),
+                           np.log10(max(float(r[args.x]) for r in rows)), 50)
+        ax.plot(grid, y0 * (grid / x0) ** args.reference, "k:", lw=1, label=f"~ {args.x}^{args.reference:g} (paper)")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(args.x)
+    ax.set_ylabel(args.y + " (mean over seeds; bars: standard error)")
+    ax.set_title(args.title or f"{args.y} against {args.x}; fits c {args.x}^a", fontsize=10)
     ax.legend(fontsize=8)
     ax.grid(True, which="both", lw=0.3)
     fig.tight_layout()
@@ -157,6 +217,15 @@ def main():
     a.add_argument("table")
     a.add_argument("--y", default="mean")
     a.add_argument("-o", "--output", required=True)
+    a = sub.add_parser("ensemble")
+    a.add_argument("tables", nargs="+")
+    a.add_argument("--x", default="N")
+    a.add_argument("--y", default="period")
+    a.add_argument("--by", action="append", default=[], help="columns that tell the series apart")
+    a.add_argument("--where", nargs=2, action="append", default=[], metavar=("COL", "VALUE"))
+    a.add_argument("--reference", type=float, help="draw x^REFERENCE through the lattice's first point")
+    a.add_argument("--title")
+    a.add_argument("-o", "--output", required=True)
     a = sub.add_parser("snapshots")
     a.add_argument("files", nargs="+")
     a.add_argument("--titles", nargs="+")
@@ -164,7 +233,8 @@ def main():
     for a in sub.choices.values():
         a.add_argument("--dpi", type=int, default=100)
     args = ap.parse_args()
-    {"trace": trace, "layers": layers, "friction": friction, "snapshots": snapshots}[args.what](args)
+    {"trace": trace, "layers": layers, "friction": friction, "ensemble": ensemble,
+     "snapshots": snapshots}[args.what](args)
     print(args.output)
     return 0
 

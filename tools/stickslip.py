@@ -1,18 +1,27 @@
 #!/usr/bin/python3
 """Stick-slip analysis of the shear cell's wall stress (examples/shearcell/in.shearcell).
 
-Library:  events(t, s), summary(t, s), fit_friction(p, tau), load_wall(path)
+Library:  events(t, s), summary(t, s), fit_friction(p, tau), load_wall(path),
+          mean_se(values), ensemble(rows), fit_power(x, y, se)
 CLI:
   tools/stickslip.py RUN.wall.dat [...]          one summary line per file (--json for JSON)
   tools/stickslip.py --table DIR [...] [-o CSV]  a sweep's runs (tools/sweep folders) as CSV
                                                  (smoothing scaled by sqrt(mass) of each run)
+  tools/stickslip.py --ensemble DIR|FILE [...] [-o CSV]
+                      runs that differ only in `seed` grouped: per-seed values and, for each
+                      quantity Q, Q (the mean over seeds), Q_se (its standard error, sd / sqrt(n),
+                      sd with n - 1), Q_n and Q_values; DIRs are tools/sweep folders, FILEs
+                      wall.dat files (one group, one seed each)
   tools/stickslip.py --fit CSV [--x p --y mean]  fit mean shear = a + b p over CSV rows
+  tools/stickslip.py --power CSV --x N --y period   fit y = c x^a over CSV rows (log-log, weighted
+                      by y_se where the CSV has it): the exponent a with its standard error
 
 An event (a slip) is a peak of the shear stress followed by a fall of more than `drop`
 times the signal's spread (95th minus 5th percentile), found on the signal smoothed over
 `smooth` time units; hysteresis and smoothing keep the ringing after a slip from counting.
 Its critical stress is the raw peak, its stress drop the fall to the (smoothed) lowest value
-before the stress rises again by the same threshold.  Period: time between successive peaks.
+before the stress rises again by the same threshold.  Period: time between successive peaks;
+first: the time of the first peak.
 """
 import argparse
 import csv
@@ -92,7 +101,7 @@ def summary(t, s, drop=0.3, tmin=0.0, normal=None, smooth=0.1):
     t, s = t[keep], s[keep]
     ev = events(t, s, drop, smooth)
     nan = float("nan")
-    out = {"events": len(ev), "critical": nan, "critical_sd": nan, "period": nan,
+    out = {"events": len(ev), "first": ev[0][0] if ev else nan, "critical": nan, "critical_sd": nan, "period": nan,
            "period_sd": nan, "drop": nan, "drop_sd": nan, "mean": nan, "cycles": 0,
            "mean_all": float(np.mean(s)) if len(s) else nan, "normal_mean": nan}
     if ev:
@@ -134,7 +143,8 @@ def run_table(folders, drop, tmin, smooth=0.1):
             d = load_wall(wall)
             # the ringing after a slip has the contact period, which grows as sqrt(mass)
             width = smooth * math.sqrt(float(params.get("mass", 1.0)))
-            row = {"run": os.path.relpath(sub, os.path.dirname(top.rstrip("/")) or ".")}
+            row = {"run": os.path.relpath(sub, os.path.dirname(top.rstrip("/")) or "."),
+                   "_params": list(params)}
             row.update(params)
             row.update(summary(d["time"], d["shear"], drop, tmin, d.get("normal"), width))
             # the slab is still a cell on the wall: at the end the top row is less than a
@@ -151,6 +161,109 @@ def run_table(folders, drop, tmin, smooth=0.1):
     return rows
 
 
+# the quantities ensemble() averages over seeds
+ENSEMBLE_KEYS = ("events", "first", "critical", "period", "drop", "mean", "mean_all", "normal_mean",
+                 "cycles")
+
+
+def mean_se(values):
+    """(mean, standard error of the mean, number) of the finite values: se = sd / sqrt(n) with
+    the sample sd (n - 1); NaN where there is nothing (mean) or one value (se)."""
+    v = np.asarray([x for x in values if x is not None and np.isfinite(x)], float)
+    n = len(v)
+    if n == 0:
+        return float("nan"), float("nan"), 0
+    se = float(v.std(ddof=1) / math.sqrt(n)) if n > 1 else float("nan")
+    return float(v.mean()), se, n
+
+
+def ensemble(rows, keys=ENSEMBLE_KEYS, seed="seed"):
+    """Group run_table() rows (or any dicts with the key _params, the names of the run's
+    parameters) that differ only in `seed`; one row per group with its parameters, `seeds`
+    (the seeds, ;-separated), `runs`, `cells_ok` (how many of them kept their slab on the wall),
+    N (NT^2, times NZ in 3D, where NT is a parameter) and for each quantity Q of keys:
+    Q (mean over the seeds), Q_se, Q_n (finite values), Q_values (per seed, ;-separated)."""
+    groups = {}
+    for r in rows:
+        names = [k for k in r.get("_params", []) if k != seed]
+        ident = tuple((k, str(r[k])) for k in sorted(names))
+        groups.setdefault(ident, []).append(r)
+    out = []
+    for ident, members in groups.items():
+        members = sorted(members, key=lambda r: str(r.get(seed, "")))
+        g = dict(ident)
+        if "NT" in g:
+            nt = float(g["NT"])
+            g["N"] = int(round(nt * nt * (float(g.get("NZ", 1)) if str(g.get("dim", 2)) == "3" else 1)))
+        g["runs"] = len(members)
+        g["seeds"] = ";".join(str(r.get(seed, "")) for r in members)
+        g["cells_ok"] = sum(int(r.get("cell_ok", 1)) for r in members)
+        for k in keys:
+            vals = [float(r.get(k, "nan")) for r in members]
+            g[k], g[k + "_se"], g[k + "_n"] = mean_se(vals)
+            g[k + "_values"] = ";".join(f"{v:.6g}" for v in vals)
+        out.append(g)
+    return out
+
+
+def fit_power(x, y, se=None):
+    """Least squares of log y = log c + a log x: the exponent a, its standard error a_se, c.
+    With se (standard errors of y, all finite and > 0) the fit is weighted by them and a_se
+    follows from them (chi2 says how well the law fits: about points - 2 if it does); otherwise
+    unweighted, a_se from the scatter (NaN with two points)."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ok = np.isfinite(x) & np.isfinite(y) & (x > 0) & (y > 0)
+    lx, ly = np.log(x[ok]), np.log(y[ok])
+    n = int(ok.sum())
+    A = np.column_stack([np.ones(n), lx])
+    nan = float("nan")
+    if n < 2:
+        return {"a": nan, "a_se": nan, "c": nan, "points": n, "weighted": False, "chi2": nan}
+    sig = None
+    if se is not None:
+        s = np.asarray(se, float)[ok] / y[ok]
+        if np.all(np.isfinite(s)) and np.all(s > 0):
+            sig = s
+    if sig is not None:
+        W = np.diag(1.0 / sig ** 2)
+        cov = np.linalg.inv(A.T @ W @ A)
+        beta = cov @ A.T @ W @ ly
+        chi2 = float(((ly - A @ beta) ** 2 / sig ** 2).sum())
+        a_se = math.sqrt(cov[1, 1])
+    else:
+        beta, res, *_ = np.linalg.lstsq(A, ly, rcond=None)
+        chi2 = nan
+        if n > 2:
+            s2 = float(((ly - A @ beta) ** 2).sum()) / (n - 2)
+            a_se = math.sqrt(s2 * np.linalg.inv(A.T @ A)[1, 1])
+        else:
+            a_se = nan
+    return {"a": float(beta[1]), "a_se": float(a_se), "c": float(math.exp(beta[0])), "points": n,
+            "weighted": sig is not None, "chi2": chi2}
+
+
+def file_rows(paths, drop, tmin, smooth):
+    """wall.dat files as rows for ensemble(): one group, the file's position as its seed."""
+    rows = []
+    for k, path in enumerate(paths):
+        d = load_wall(path)
+        row = {"run": path, "seed": k + 1, "_params": ["seed"]}
+        row.update(summary(d["time"], d["shear"], drop, tmin, d.get("normal"), smooth))
+        rows.append(row)
+    return rows
+
+
+def write_csv(rows, output):
+    keys = list(dict.fromkeys(k for r in rows for k in r if not k.startswith("_")))
+    out = open(output, "w", newline="") if output else sys.stdout
+    w = csv.DictWriter(out, keys)
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: fmt(r.get(k, "")) for k in keys})
+    if output:
+        out.close()
+
+
 def fmt(x):
     return f"{x:.4g}" if isinstance(x, float) else str(x)
 
@@ -164,7 +277,10 @@ def main():
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--table", action="store_true", help="files are sweep folders: write CSV")
     ap.add_argument("-o", "--output", help="CSV file for --table (default stdout)")
+    ap.add_argument("--ensemble", action="store_true",
+                    help="files are sweep folders or wall.dat files: mean and standard error over seeds")
     ap.add_argument("--fit", metavar="CSV", help="fit mean shear against pressure")
+    ap.add_argument("--power", metavar="CSV", help="fit --y = c --x^a (the period law: --x N --y period)")
     ap.add_argument("--x", default="p")
     ap.add_argument("--y", default="mean")
     ap.add_argument("--where", nargs=2, action="append", default=[], metavar=("COL", "VALUE"),
@@ -179,17 +295,36 @@ def main():
               f"{args.y} = a + b {args.x}: a = {res['a']:.4g}, b = {res['b']:.4g}, "
               f"equal at {args.x} = {res['p_cross']:.4g} ({res['points']} points)")
         return 0
-    if args.table:
-        rows = run_table(args.files, args.drop, args.tmin, args.smooth)
+    if args.power:
+        rows = [r for r in csv.DictReader(open(args.power))
+                if all(r.get(c) == v for c, v in args.where)]
+        se = [float(r[args.y + "_se"]) for r in rows] if rows and args.y + "_se" in rows[0] else None
+        res = fit_power([float(r[args.x]) for r in rows], [float(r[args.y]) for r in rows], se)
+        print(json.dumps(res) if args.json else
+              f"{args.y} = c {args.x}^a: a = {res['a']:.3f} +- {res['a_se']:.3f}, c = {res['c']:.4g} "
+              f"({res['points']} points, " + (f"weighted by {args.y}_se, chi2 {res['chi2']:.3g})"
+                                              if res["weighted"] else "unweighted)"))
+        return 0
+    if args.table or args.ensemble:
+        if args.ensemble and args.files and all(os.path.isfile(f) for f in args.files):
+            rows = file_rows(args.files, args.drop, args.tmin, args.smooth)
+        else:
+            rows = run_table(args.files, args.drop, args.tmin, args.smooth)
         if not rows:
             print("no finished runs found", file=sys.stderr)
             return 1
-        keys = list(dict.fromkeys(k for r in rows for k in r))
-        out = open(args.output, "w", newline="") if args.output else sys.stdout
-        w = csv.DictWriter(out, keys)
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: fmt(r.get(k, "")) for k in keys})
+        if args.ensemble:
+            rows = ensemble(rows)
+            for g in rows:    # per-seed values and the means on stderr, the CSV on stdout or -o
+                label = " ".join(f"{k} {g[k]}" for k in g if k in g and k not in ("runs", "seeds", "cells_ok")
+                                 and not any(k == q or k.startswith(q + "_") for q in ENSEMBLE_KEYS)
+                                 and k != "N")
+                print(f"{label or 'files'}: seeds {g['seeds']} ({g['cells_ok']} of {g['runs']} cells on the wall)",
+                      file=sys.stderr)
+                for q in ("first", "critical", "period", "drop", "mean"):
+                    print(f"  {q:>8}: {g[q]:.4g} +- {g[q + '_se']:.2g} (n = {g[q + '_n']}; per seed "
+                          f"{g[q + '_values'].replace(';', ', ')})", file=sys.stderr)
+        write_csv(rows, args.output)
         return 0
     if not args.files:
         ap.error("give wall.dat files, --table DIR or --fit CSV")

@@ -1,13 +1,17 @@
 #!/usr/bin/env python3
 """tools/stickslip.py on synthetic signals whose answers are known."""
+import csv
+import io
 import json
 import os
+import subprocess
 import sys
 import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+TOOLS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools")
+sys.path.insert(0, TOOLS)
 import stickslip  # noqa: E402
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "decks"))
 from run_deck import scratch  # noqa: E402
@@ -117,6 +121,98 @@ class SweepTable(unittest.TestCase):
         self.assertEqual([rows[n]["cell_ok"] for n in ("p1e4", "thrown", "unloaded")], [1, 0, 0])
         self.assertAlmostEqual(rows["p1e4"]["period"], 3.0, delta=0.05)
         self.assertEqual(rows["p1e4"]["wallclock_s"], 12.5)
+
+
+class Ensemble(unittest.TestCase):
+    """Seeds of one cell grouped: per-seed values, the mean and its standard error."""
+
+    def make_run(self, top, name, params, period):
+        t, s = sawtooth(period=period)
+        folder = os.path.join(top, name)
+        os.makedirs(folder)
+        rows = np.column_stack([np.round(t / 1e-4), t, s, np.full_like(t, 1e4), 0 * t, 0 * t + 46.7])
+        np.savetxt(os.path.join(folder, "run.wall.dat"), rows, header="fix ave/time")
+        json.dump(params, open(os.path.join(folder, "params.json"), "w"))
+        open(os.path.join(folder, "done"), "w").write("1.0 s wall clock\n")
+        return os.path.join(folder, "run.wall.dat")
+
+    def test_mean_se(self):
+        m, se, n = stickslip.mean_se([3.0, 3.3, 2.7, float("nan")])
+        self.assertEqual(n, 3)
+        self.assertAlmostEqual(m, 3.0, places=12)
+        self.assertAlmostEqual(se, 0.3 / np.sqrt(3), places=12)    # sd with n - 1 is 0.3
+        self.assertTrue(np.isnan(stickslip.mean_se([1.0])[1]))
+        self.assertEqual(stickslip.mean_se([])[2], 0)
+
+    def test_seeds_grouped(self):
+        with scratch() as top:
+            for seed, period in ((1, 3.0), (2, 3.3), (3, 2.7)):
+                self.make_run(top, f"jitter0.1_seed{seed}", {"NT": "9", "jitter": "0.1", "seed": str(seed)}, period)
+            self.make_run(top, "jitter0.2_seed1", {"NT": "9", "jitter": "0.2", "seed": "1"}, 2.0)
+            groups = {g["jitter"]: g for g in stickslip.ensemble(stickslip.run_table([top], 0.3, 0.0))}
+        self.assertEqual(sorted(groups), ["0.1", "0.2"])
+        g = groups["0.1"]
+        self.assertEqual((g["runs"], g["seeds"], g["N"], g["period_n"]), (3, "1;2;3", 81, 3))
+        per_seed = [float(v) for v in g["period_values"].split(";")]
+        for got, want in zip(per_seed, (3.0, 3.3, 2.7)):
+            self.assertAlmostEqual(got, want, delta=0.02)
+        self.assertAlmostEqual(g["period"], np.mean(per_seed), places=9)
+        self.assertAlmostEqual(g["period_se"], np.std(per_seed, ddof=1) / np.sqrt(3), places=9)
+        self.assertAlmostEqual(g["period_se"], 0.3 / np.sqrt(3), delta=0.02)
+        self.assertTrue(np.isnan(groups["0.2"]["period_se"]))    # one seed: no error bar
+
+    def test_wall_files_cli(self):
+        with scratch() as top:
+            files = [self.make_run(top, f"s{k}", {"seed": str(k)}, p) for k, p in ((1, 3.0), (2, 3.3), (3, 2.7))]
+            out = subprocess.run([sys.executable, os.path.join(TOOLS, "stickslip.py"), "--ensemble"] + files,
+                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=120)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        row = next(csv.DictReader(io.StringIO(out.stdout)))
+        self.assertEqual(row["runs"], "3")
+        self.assertAlmostEqual(float(row["period"]), 3.0, delta=0.02)
+        self.assertAlmostEqual(float(row["period_se"]), 0.3 / np.sqrt(3), delta=0.02)
+        self.assertIn("period", out.stderr)    # the per-seed report
+
+    def test_power_law(self):
+        x = np.array([729.0, 2209.0, 5041.0])
+        res = stickslip.fit_power(x, 2.0 * x ** 0.5, se=0.05 * 2.0 * x ** 0.5)
+        self.assertAlmostEqual(res["a"], 0.5, places=9)
+        self.assertAlmostEqual(res["c"], 2.0, places=7)
+        self.assertTrue(res["weighted"])
+        # 5 % errors on each point: the exponent's error from the lever arm of log x
+        lx = np.log(x)
+        self.assertAlmostEqual(res["a_se"], 0.05 / np.sqrt(((lx - lx.mean()) ** 2).sum()), places=6)
+        # without errors, from the scatter; two points leave none
+        noisy = stickslip.fit_power(x, 2.0 * x ** 1.0 * np.array([1.05, 0.95, 1.02]))
+        self.assertAlmostEqual(noisy["a"], 1.0, delta=0.1)
+        self.assertGreater(noisy["a_se"], 0.0)
+        self.assertTrue(np.isnan(stickslip.fit_power(x[:2], x[:2])["a_se"]))
+
+
+class EnsembleFigures(unittest.TestCase):
+    """tools/figures.py draws error bars from an --ensemble CSV (a smoke test: the PNG is made,
+    and the bars are the standard errors)."""
+
+    def test_error_bars(self):
+        sys.path.insert(0, TOOLS)
+        import figures  # noqa: E402
+        rows = [{"N": "729", "period": "8.0", "period_se": "0.5"}, {"N": "2209", "period": "9.0", "period_se": "nan"}]
+        self.assertEqual(list(figures.error_bars(rows, "period")), [0.5, 0.0])
+        self.assertIsNone(figures.error_bars([{"period": "8"}], "period"))
+        with scratch() as top:
+            table = os.path.join(top, "e.csv")
+            with open(table, "w", newline="") as f:
+                w = csv.DictWriter(f, ["N", "jitter", "vfr", "p", "period", "period_se", "mean", "mean_se", "mean_all"])
+                w.writeheader()
+                for n, jit, per in ((729, "", 8.0), (2209, "", 9.7), (729, "0.1", 6.0), (2209, "0.1", 11.0)):
+                    w.writerow({"N": n, "jitter": jit, "vfr": "0.5", "p": "1e4", "period": per,
+                                "period_se": 0.3 if jit else "nan", "mean": 4e4, "mean_se": 2e3, "mean_all": 4e4})
+            for what in (["ensemble", table, "--by", "jitter", "--reference", "1"], ["friction", table]):
+                png = os.path.join(top, what[0] + ".png")
+                out = subprocess.run([sys.executable, os.path.join(TOOLS, "figures.py")] + what + ["-o", png],
+                                     stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
+                self.assertEqual(out.returncode, 0, out.stdout)
+                self.assertGreater(os.path.getsize(png), 1000)
 
 
 if __name__ == "__main__":
