@@ -151,6 +151,9 @@ def run_table(folders, drop, tmin, smooth=0.1):
             # diameter above its start (it hops up at slips and comes back), and over whole cycles the wall carried the load (force balance).  Both
             # fail at v_fr = 5 with p <= 100, where the first slip throws the slab off the wall
             ok = "ytop" not in d or d["ytop"][-1] - d["ytop"][0] < 2.0
+            # how far the top row rose over the run: a dilating (disordered) packing rises by a
+            # few r without leaving the wall, so look at it beside cell_ok
+            row["rise"] = float(d["ytop"][-1] - d["ytop"][0]) if "ytop" in d else float("nan")
             if "p" in params:
                 pn = float(params["p"])
                 ok = ok and abs(row["normal_mean"] - pn) <= 0.2 * pn
@@ -163,7 +166,7 @@ def run_table(folders, drop, tmin, smooth=0.1):
 
 # the quantities ensemble() averages over seeds
 ENSEMBLE_KEYS = ("events", "first", "critical", "period", "drop", "mean", "mean_all", "normal_mean",
-                 "cycles")
+                 "cycles", "rise")
 
 
 def mean_se(values):
