@@ -2,7 +2,7 @@
 """Stick-slip analysis of the shear cell's wall stress (examples/shearcell/in.shearcell).
 
 Library:  events(t, s), summary(t, s), fit_friction(p, tau), load_wall(path),
-          mean_se(values), ensemble(rows), fit_power(x, y, se)
+          mean_se(values), ensemble(rows), fit_power(x, y, se), repeats(values)
 CLI:
   tools/stickslip.py RUN.wall.dat [...]          one summary line per file (--json for JSON)
   tools/stickslip.py --table DIR [...] [-o CSV]  a sweep's runs (tools/sweep folders) as CSV
@@ -13,6 +13,9 @@ CLI:
                       sd with n - 1), Q_n and Q_values; DIRs are tools/sweep folders, FILEs
                       wall.dat files (one group, one seed each)
   tools/stickslip.py --fit CSV [--x p --y mean]  fit mean shear = a + b p over CSV rows
+  tools/stickslip.py --repeats RUN.wall.dat [...]  the critical values in order and, for each lag
+                      k, how far each is from the one k slips later (repeats()): near 0 at lag 4
+                      for the paper's "four periodic critical values"
   tools/stickslip.py --power CSV --x N --y period   fit y = c x^a over CSV rows (log-log, weighted
                       by y_se where the CSV has it): the exponent a with its standard error
 
@@ -245,6 +248,19 @@ def fit_power(x, y, se=None):
             "weighted": sig is not None, "chi2": chi2}
 
 
+def repeats(values, kmax=8):
+    """{k: rms(c[i + k] - c[i]) / (sqrt 2 sd(c))} for lags k = 1 .. kmax with at least 3 pairs:
+    about 1 for values in no order, near 0 at the lag of a repeating set (and its multiples)."""
+    c = np.asarray(values, float)
+    sd = c.std()
+    out = {}
+    for k in range(1, kmax + 1):
+        if len(c) - k >= 3 and sd > 0:
+            d = c[k:] - c[:-k]
+            out[k] = float(np.sqrt(np.mean(d ** 2)) / (math.sqrt(2) * sd))
+    return out
+
+
 def file_rows(paths, drop, tmin, smooth):
     """wall.dat files as rows for ensemble(): one group, the file's position as its seed."""
     rows = []
@@ -288,8 +304,21 @@ def main():
     ap.add_argument("--y", default="mean")
     ap.add_argument("--where", nargs=2, action="append", default=[], metavar=("COL", "VALUE"),
                     help="only rows with COL == VALUE (for --fit)")
+    ap.add_argument("--repeats", action="store_true", help="files are wall.dat files: repeating critical values")
     args = ap.parse_args()
 
+    if args.repeats:
+        for path in args.files:
+            d = load_wall(path)
+            keep = d["time"] >= args.tmin
+            ev = events(d["time"][keep], d["shear"][keep], args.drop, args.smooth)
+            crit = [e[1] for e in ev]
+            lags = repeats(crit)
+            best = min(lags, key=lags.get) if lags else None
+            print(f"{path}: {len(crit)} slips, critical values " + " ".join(f"{c:.4g}" for c in crit))
+            print("  lag k: rms difference / (sqrt 2 sd): " + ", ".join(f"{k}: {v:.2f}" for k, v in lags.items())
+                  + (f"; lowest at k = {best}" if best else ""))
+        return 0
     if args.fit:
         rows = [r for r in csv.DictReader(open(args.fit))
                 if all(r.get(c) == v for c, v in args.where)]

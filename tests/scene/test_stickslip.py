@@ -189,6 +189,21 @@ class Ensemble(unittest.TestCase):
         self.assertTrue(np.isnan(stickslip.fit_power(x[:2], x[:2])["a_se"]))
 
 
+class Repeats(unittest.TestCase):
+    def test_set_of_four(self):
+        rng = np.random.default_rng(3)
+        four = np.tile([1.0e5, 1.2e5, 0.97e5, 1.29e5], 6) + 5e2 * rng.standard_normal(24)
+        lags = stickslip.repeats(four)
+        self.assertLess(lags[4], 0.1)    # the noise: 500 against a spread of 1.3e4
+        self.assertLess(lags[8], 0.1)
+        self.assertGreater(lags[1], 0.5)
+        self.assertEqual(min(lags, key=lags.get) % 4, 0)
+
+    def test_no_order(self):
+        lags = stickslip.repeats(np.random.default_rng(4).normal(1.2e5, 7e3, 40))
+        self.assertTrue(all(0.6 < v < 1.4 for v in lags.values()), lags)
+
+
 class EnsembleFigures(unittest.TestCase):
     """tools/figures.py draws error bars from an --ensemble CSV (a smoke test: the PNG is made,
     and the bars are the standard errors)."""
