@@ -131,7 +131,7 @@ add_deck_test(deck_hex2d_serial_mpi ${decks}/hex2d_all_terms.in
   --expect "Loaded|gran/hooke/cohesive" --same-as-np 2 --same-as-np 4 --rtol 1e-9)
 
 # each area of the project registers its own tests in a file of its own
-foreach(area scene crosscheck stability bench install python peer)
+foreach(area scene checkpoint crosscheck stability bench install python peer)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake OPTIONAL)
 endforeach()
 

@@ -18,6 +18,11 @@ Running (tools/lmp: the host LAMMPS with this project's plugin, tools/setup buil
                   for a wrapper that must see lmp itself (valgrind)
   scratch()       a fresh working folder, removed afterwards (under $GRANCOH_TMP when set)
 
+Restart files:
+  restart_step(path)  the timestep of a complete LAMMPS binary restart file, None when the
+                  file is missing, cut short (a kill while writing) or not one
+  newest_restart(paths)  (path, step) of the complete one with the highest step, or None
+
 Thermo output (LAMMPS's screen output or log file):
   thermo_rows(text)  every thermo row of every run as (header, values)
   thermo(text)       the values alone
@@ -26,6 +31,7 @@ Thermo output (LAMMPS's screen output or log file):
                   (failures, largest relative difference)
 """
 import os
+import struct
 import subprocess
 import tempfile
 
@@ -105,6 +111,64 @@ def scratch(prefix="grancoh-"):
     if root:
         os.makedirs(root, exist_ok=True)
     return tempfile.TemporaryDirectory(prefix=prefix, dir=root)
+
+
+# ---- restart files --------------------------------------------------------------------------
+# The binary format of write_restart (LAMMPS's lmprestart.h and write_restart.cpp, format
+# revision 3 in 4 Feb 2025 and 4 Jul 2026): the magic string with its NUL, an endian int and the
+# revision, then (flag, value) records, the first VERSION (string), SMALLINT, IMAGEINT, TAGINT,
+# BIGINT (the sizes, ints), UNITS (string), NTIMESTEP (a bigint); the file ends with the magic
+# string once more, written after the last atom: a file cut short lacks it.
+RESTART_MAGIC = b"LammpS RestartT\0"
+_STRING_FLAGS = (0, 4)           # VERSION, UNITS
+_NTIMESTEP = 5
+
+
+def restart_step(path):
+    """The timestep of a complete restart file (single file, written by write_restart), or
+    None when it is missing, incomplete or not a restart file of this format."""
+    try:
+        with open(path, "rb") as f:
+            head = f.read(4096)
+            f.seek(0, 2)
+            size = f.tell()
+            if size < 2 * len(RESTART_MAGIC):
+                return None
+            f.seek(size - len(RESTART_MAGIC))
+            tail = f.read()
+    except OSError:
+        return None
+    if not head.startswith(RESTART_MAGIC) or tail != RESTART_MAGIC:
+        return None
+    pos = len(RESTART_MAGIC)
+    try:
+        endian, revision = struct.unpack_from("<ii", head, pos)
+        if endian != 1 or revision != 3:
+            return None
+        pos += 8
+        bigint = 8
+        for _ in range(12):
+            (flag,) = struct.unpack_from("<i", head, pos)
+            pos += 4
+            if flag in _STRING_FLAGS:
+                (n,) = struct.unpack_from("<i", head, pos)
+                pos += 4 + n
+            elif flag == _NTIMESTEP:
+                return struct.unpack_from("<q" if bigint == 8 else "<i", head, pos)[0]
+            else:
+                (value,) = struct.unpack_from("<i", head, pos)
+                pos += 4
+                if flag == 3:      # BIGINT: its size
+                    bigint = value
+    except struct.error:
+        return None
+    return None
+
+
+def newest_restart(paths):
+    """(path, step) of the complete restart file with the highest timestep among paths, or None."""
+    found = [(s, p) for p in paths for s in [restart_step(p)] if s is not None]
+    return (max(found)[1], max(found)[0]) if found else None
 
 
 # ---- thermo output --------------------------------------------------------------------------
