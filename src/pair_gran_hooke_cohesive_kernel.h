@@ -306,7 +306,6 @@ void PairGranHookeCohesive::scalar_rows(const Rows &rows, Sink &sink)
   int **const firstneigh = list->firstneigh;
   auto *_noalias const f = rows.f;
   auto *_noalias const torque = rows.torque;
-  double **const diss = rows.diss;
   for (int ii = rows.from; ii < rows.to; ii++) {
     const int i = ilist[ii];
     const double xi[3] = {x[i].x, x[i].y, PLANAR ? 0.0 : x[i].z};
@@ -356,7 +355,9 @@ void PairGranHookeCohesive::scalar_rows(const Rows &rows, Sink &sink)
       const bool jown = NEWTON_PAIR || j < nlocal;
       if (jown) push_j<FRICTION, PLANAR>(f[j], FRICTION ? &torque[j] : nullptr, fij, tj);
 
-      if (DISSIPATION) {
+      // if constexpr: without DISSIPATION the loop compiles to the code it had before
+      if constexpr (DISSIPATION) {
+        double **const diss = rows.diss;
         const double pd = DASHPOT ? 0.5 * factor * c.pdash.m : 0.0;
         const double pf = FRICTION ? 0.5 * factor * c.pfric.m : 0.0;
         diss[i][DDASHPOT] += pd;

@@ -129,6 +129,12 @@ add_deck_test(deck_unknown_keyword ${decks}/bad_keyword.in
   --expect-error "unknown pair_coeff keyword gammax")
 add_deck_test(deck_hex2d_serial_mpi ${decks}/hex2d_all_terms.in
   --expect "Loaded|gran/hooke/cohesive" --same-as-np 2 --same-as-np 4 --rtol 1e-9)
+# examples/dissipation: the per-atom dissipated power of the shear cell sums to the global
+# power on 2 ranks with newton off, and the run is the one-process run
+add_deck_test(deck_dissipation_np2 ${CMAKE_SOURCE_DIR}/examples/dissipation/in.dissipation --np 2
+  --var shearcell ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell --var NT 10 --var nrun 400
+  --var dissevery 100 --var newton off --expect "per-atom dissipation sums to the global power"
+  --expect-files dissipation.heat.dump 1 --same-as-np 1 --rtol 1e-8 --atol 1e-6)
 
 # each area of the project registers its own tests in a file of its own
 foreach(area scene checkpoint crosscheck stability bench install python peer)
