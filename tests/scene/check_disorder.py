@@ -14,6 +14,8 @@ settle), checked on small cells.
       1, masses ~ r^dim, no overlap, the same on 2 ranks
   check_disorder.py poured [--np N] [--poly P]   NT^2 discs poured, NT in the top layer, no
       overlap deeper than overlap/warn (0.25 of R_i + R_j) after settling, no overlap warning
+  check_disorder.py poured-resume   a poured cell sheared in two chunks (restartevery) and resumed
+      from the restart file of the first: no second pour, wall.dat as in the uninterrupted run
 
 GRANCOH_SHEARCELL_DECK runs another copy of the deck instead (a mutant).  The cells are written
 after the deck (steps 0, or a few steps) with write_dump by a wrapper deck
@@ -258,15 +260,41 @@ def poured(args):
     return finish(failures)
 
 
+def poured_resume(args):
+    failures = []
+    variables = [("NT", 9), ("steps", 2000), ("thermo", 500), ("outevery", 50), ("restartevery", 1000),
+                 ("packing", "poured"), ("poly", 0.1)]
+    with lammps_run.scratch() as work:
+        full, resumed = os.path.join(work, "full"), os.path.join(work, "resumed")
+        os.makedirs(full)
+        os.makedirs(resumed)
+        rc, _ = run(full, variables, name="cell", wrap=False)
+        check(failures, rc == 0, "the poured cell runs in two chunks with restart files")
+        if rc:
+            return finish(failures)
+        for name in ("cell.wall.dat", "cell.restart.1"):
+            with open(os.path.join(full, name), "rb") as f, open(os.path.join(resumed, name), "wb") as g:
+                g.write(f.read())
+        rc, out = run(resumed, variables + [("resume", "cell.restart.1")], name="cell", wrap=False)
+        check(failures, rc == 0, "it resumes from the restart file of step 1000")
+        if rc:
+            return finish(failures)
+        check(failures, "in.shearcell: poured" not in out, "the resumed run does not pour again")
+        check(failures, read(os.path.join(full, "cell.wall.dat")) == read(os.path.join(resumed, "cell.wall.dat")),
+              "wall.dat of the resumed run is the uninterrupted run's, byte for byte")
+    return finish(failures)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("what", choices=("defaults", "jitter", "poly", "poured"))
+    ap.add_argument("what", choices=("defaults", "jitter", "poly", "poured", "poured-resume"))
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--dim", type=int, default=2)
     ap.add_argument("--poly", type=float, default=0.0)
     ap.add_argument("--old-commit")
     args = ap.parse_args()
-    return {"defaults": defaults, "jitter": jitter, "poly": poly, "poured": poured}[args.what](args)
+    return {"defaults": defaults, "jitter": jitter, "poly": poly, "poured": poured,
+            "poured-resume": poured_resume}[args.what](args)
 
 
 if __name__ == "__main__":
