@@ -13,3 +13,17 @@ needs_skip(bench_tiny "${granular_packages}")
 add_test(NAME bench_too_short_runs COMMAND ${Python3_EXECUTABLE}
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/test_tables.py -v)
 set_tests_properties(bench_too_short_runs PROPERTIES ENVIRONMENT "${test_env}" LABELS bench)
+
+# Smoke test of tools/scaling (doc/scaling.md): the 168-sphere 3D shear cell on 1 and 2 ranks,
+# 5 steps; the tool exits non-zero unless its CSV has a row for both.  Then the model runs on
+# that CSV (tables, no figures).  Neither asserts a time or a count.
+add_test(NAME scaling_tiny COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/scaling measure
+  --tiny --out ${CMAKE_CURRENT_BINARY_DIR}/scaling-tiny/counts.csv)
+set_tests_properties(scaling_tiny PROPERTIES ENVIRONMENT "${test_env}" LABELS bench TIMEOUT 600
+  FIXTURES_SETUP scaling_tiny_csv)
+add_test(NAME scaling_model_tiny COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/scaling model
+  --counts ${CMAKE_CURRENT_BINARY_DIR}/scaling-tiny/counts.csv
+  --timed ${CMAKE_CURRENT_BINARY_DIR}/scaling-tiny/counts.csv --figures ""
+  --tables ${CMAKE_CURRENT_BINARY_DIR}/scaling-tiny/tables.md)
+set_tests_properties(scaling_model_tiny PROPERTIES ENVIRONMENT "${test_env}" LABELS bench TIMEOUT 600
+  FIXTURES_REQUIRED scaling_tiny_csv)

@@ -6,18 +6,23 @@ doc/scaling.md.  numpy for the model; matplotlib only for the figures.
 
 time per step on P ranks (the slowest rank sets the pace), n = N / P atoms per rank:
 
-  t(P) = c_atom n_max                                  compute: Pair, Modify, Neigh check, Other
-       + c_ghost G                                     packing and unpacking the ghosts (1 rank:
-                                                       the periodic self-copies, measured)
-       + m_swap alpha + n_coll ceil(log2 P) alpha      latency: 6 forward + 6 reverse swaps,
+  t(P) = compute(n_max)                                everything but Comm on one rank holding
+                                                       n atoms, measured (1-rank runs of cells
+                                                       of 720 to 1e6 spheres, interpolated)
+       + ghost(n) G                                    packing and unpacking the ghosts (the
+                                                       1-rank runs' Comm per self-copied ghost)
+       + m alpha + 1.6 ceil(log2 P) alpha              latency: 6 forward + 6 reverse swaps,
                                                        1.6 small allreduces per step
        + (72 + 48) B G_link / beta                     bytes: x, v, omega forward, f, torque back
 
-G: ghosts per rank, from the surface law G = a n^(2/3) + b fitted to the measured counts.
-G_link: the ghosts that cross the network.  Ranks of a node share one link; a node holds R
-ranks as a compact block (LAMMPS `processors * * * grid numa` or `twolevel` places them so), so
-its link carries the halo of a block of R n atoms: G_link = (a (R n)^(2/3) + b) / R per rank.
-On one node (P <= R) the messages go through shared memory: alpha_shm, beta_shm.
+G: ghosts of the slowest rank, counted on the lattice the deck builds and the grid LAMMPS
+picks (the counts of every measured run agree exactly); the surface law G = a n^(2/3) + b
+fitted to the measured counts is reported beside it.  G_link: the ghosts that cross the
+network: the R ranks of a node share one link and hold a compact block (LAMMPS `processors *
+* * grid twolevel` or `numa` places them so), so the link carries the halo of that block.
+On one node (P <= R) the messages go through shared memory: alpha_shm, beta_shm.  Weak
+scaling: cubic sub-domains of n atoms, ghosts from the shell law with the rc that fits the
+lattice counts of the slowest ranks.
 """
 import csv
 import math
@@ -47,6 +52,10 @@ NETWORKS = {   # assumptions, not measurements
 }
 SHM = {"alpha": 0.5e-6, "beta": 5e9}    # on one node: shared memory (assumption)
 RANKS_PER_NODE = 32                     # examples/shearcell/slurm.sh: --ntasks-per-node=32
+# doc/performance.md, "Same physics" table, 3D 32000 spheres, quiet machine (load 0.70): the
+# whole loop and Pair, CPU ns per atom-step on 1 rank; on 2 ranks the wall time of the run and
+# Pair CPU (time per rank over all N atoms)
+QUIET_PACK3D = {"run1": 174.0e-9, "pair1": 142.9e-9, "wall2": 96.8e-9, "pair2": 72.8e-9}
 RANKS = [1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024]
 CELLS = [("47x32", 72192, "slurm.sh default (NT 47, NZ 32)"),
          ("71x64", 327168, "slurm.sh example (NT 71, NZ 64)"),
@@ -232,15 +241,50 @@ class Cubes:
 
 
 # ---- the model ----------------------------------------------------------------------------
+class Serial:
+    """the measured 1-rank costs as functions of the atoms per rank n: compute(n), the CPU
+    seconds per step of everything but Comm on one rank holding n atoms (so the fixed cost of a
+    step, the fixes' and variables' work per rank, is in it), and ghost(n), Comm CPU seconds
+    per ghost per step (the periodic self-copies: pack and unpack, no MPI); log-log
+    interpolation between the measured cells, straight lines beyond them (compute: t0 + c n
+    through the two smallest, and through the two largest, cells)"""
+
+    def __init__(self, points):
+        # points: [(N, compute s per step, comm s per ghost-step)], sorted by N
+        self.p = sorted(points)
+        self.n = np.array([q[0] for q in self.p], dtype=float)
+        self.t = np.array([q[1] for q in self.p], dtype=float)
+        self.g = np.array([q[2] for q in self.p], dtype=float)
+
+    def compute(self, n):
+        if len(self.n) == 1:
+            return self.t[0] * n / self.n[0]
+        if n <= self.n[0] or n >= self.n[-1]:
+            i = (0, 1) if n <= self.n[0] else (-2, -1)
+            c = (self.t[i[1]] - self.t[i[0]]) / (self.n[i[1]] - self.n[i[0]])
+            return max(self.t[i[0]] + c * (n - self.n[i[0]]), 0.0)
+        return float(np.exp(np.interp(np.log(n), np.log(self.n), np.log(self.t))))
+
+    def ghost(self, n):
+        return float(np.exp(np.interp(np.log(n), np.log(self.n), np.log(self.g))))
+
+    def fixed(self):
+        """the fixed cost per step: t0 of t0 + c n through the two smallest cells"""
+        if len(self.n) < 2:
+            return 0.0
+        c = (self.t[1] - self.t[0]) / (self.n[1] - self.n[0])
+        return float(self.t[0] - c * self.n[0])
+
+
 class Model:
-    def __init__(self, c_atom, c_ghost):
-        self.c_atom, self.c_ghost = c_atom, c_ghost
+    def __init__(self, serial):
+        self.s = serial
 
     def parts(self, cell, P, net, R=RANKS_PER_NODE):
         n = cell.nlocal_max(P)
         G = cell.ghosts_max(P)
-        comp = self.c_atom * n
-        pack = self.c_ghost * G
+        comp = self.s.compute(n)
+        pack = self.s.ghost(n) * G
         out = {"compute": comp, "pack": pack, "latency": 0.0, "bytes": 0.0, "G": G, "n": n}
         if P == 1:
             return out
@@ -344,11 +388,15 @@ def main(args):
                      "memory per rank MB (max)", "memory total MB"], rows))
 
     # ---- the surface law: runs on 2 ranks and more (1 rank: a slab, ghosts on 4 faces) ----
-    pts = [r for r in counts if r["ranks"] >= 2]
+    pts = [r for r in counts if 2 <= r["ranks"] <= 16]
     n = np.array([r["nlocal_ave"] for r in pts])
     g = np.array([r["nghost_ave"] for r in pts])
     a, b = fit_surface(n, g)
     res = (a * n ** (2 / 3) + b - g) / g
+    chk = [r for r in counts if r["ranks"] > 16]
+    nc = np.array([r["nlocal_ave"] for r in chk])
+    gc = np.array([r["nghost_ave"] for r in chk])
+    resc = (a * nc ** (2 / 3) + b - gc) / gc if len(chk) else np.zeros(1)
     # the lattice on LAMMPS's grid at 64 to 1024 ranks: the interior ranks the runs lack
     far = []
     for cell, N, label in CELLS:
@@ -365,7 +413,10 @@ def main(args):
               f"(n = {n.min():.0f} to {n.max():.0f} atoms per rank): G = {a:.2f} n^(2/3) "
               f"{'+' if b >= 0 else '-'} {abs(b):.0f} (Nghost ave); residuals "
               f"{100 * res.min():+.0f} % to {100 * res.max():+.0f} %, rms "
-              f"{100 * math.sqrt(np.mean(res ** 2)):.0f} %.  Carried to 64-1024 ranks (n = "
+              f"{100 * math.sqrt(np.mean(res ** 2)):.0f} %.  Against the {len(chk)} measured runs "
+              f"on 32 and 64 ranks (n = {nc.min() if len(chk) else 0:.0f} to "
+              f"{nc.max() if len(chk) else 0:.0f}): {100 * resc.min():+.0f} % to {100 * resc.max():+.0f} %.  "
+              f"Carried to 64-1024 ranks (n = "
               f"{nf.min():.0f} to {nf.max():.0f}) against the lattice count on LAMMPS's grid: "
               f"{100 * resf.min():+.0f} % to {100 * resf.max():+.0f} %.  Shell law (cubic "
               f"sub-domain, ghosts on six faces, density {DENSITY:.4f}) fitted to those lattice "
@@ -393,30 +444,33 @@ def main(args):
     if not one:
         print("scaling model: no 1-rank rows in the timed CSV")
         return 1
-    c_atoms, c_ghosts, prow = [], [], []
+    points, prow = [], []
     for cell, rs in by_cell(one):
         N, steps = rs[0]["atoms"], rs[0]["steps"]
-        comp = [sum(cpu(r, s) for s in SECS if s != "comm") / (N * steps) for r in rs]
+        comp = [sum(cpu(r, s) for s in SECS if s != "comm") / steps for r in rs]
         pair = [cpu(r, "pair") / (N * steps) for r in rs]
         mod = [cpu(r, "modify") / (N * steps) for r in rs]
         oth = [cpu(r, "other") / (N * steps) for r in rs]
         cg = [cpu(r, "comm") / (r["nghost_ave"] * steps) for r in rs]
-        c_atoms.append((N, median(comp)))
-        c_ghosts.append(median(cg))
+        points.append((N, median(comp), median(cg)))
         prow.append([cell, int(N), len(rs), int(steps), f"{1e9 * median(pair):.0f}",
-                     f"{1e9 * median(mod):.0f}", f"{1e9 * median(oth):.0f}", f"{1e9 * median(comp):.0f}",
-                     f"{1e9 * min(comp):.0f} - {1e9 * max(comp):.0f}", f"{1e9 * median(cg):.0f}",
+                     f"{1e9 * median(mod):.0f}", f"{1e9 * median(oth):.0f}",
+                     f"{1e9 * median(comp) / N:.0f}",
+                     f"{1e9 * min(comp) / N:.0f} - {1e9 * max(comp) / N:.0f}",
+                     f"{1e6 * median(comp):.0f}", f"{int(rs[0]['nghost_ave'])}", f"{1e9 * median(cg):.0f}",
                      f"{min(r['cpu_pct'] for r in rs):.0f} - {max(r['cpu_pct'] for r in rs):.0f}",
                      f"{min(r['load1_start'] for r in rs):.1f} - {max(r['load1_start'] for r in rs):.1f}"])
-    md.append("\n### Serial cost (1 rank, CPU time = LAMMPS's section times x their %CPU)\n")
+    md.append("\n### Serial cost (1 rank, CPU time = LAMMPS's section times x their %CPU), medians\n")
     md.append(table(["cell", "atoms", "runs", "steps", "Pair ns/atom-step", "Modify", "Other",
-                     "all but Comm (median)", "range", "Comm ns per ghost-step",
-                     "%CPU of the runs", "load average at start"], prow))
-    c_atom = max(c for _, c in c_atoms)
-    c_ghost = median(c_ghosts)
-    md.append(f"\nModel parameters: c_atom = {1e9 * c_atom:.0f} ns per atom-step (the largest over "
-              f"the cells), c_ghost = {1e9 * c_ghost:.0f} ns per ghost-step (median over the cells).\n")
-    model = Model(c_atom, c_ghost)
+                     "all but Comm", "range", "all but Comm, us per step", "ghosts (self-copies)",
+                     "Comm ns per ghost-step", "%CPU of the runs", "load average at start"], prow))
+    serial = Serial(points)
+    model = Model(serial)
+    big = max(points)
+    md.append(f"\nModel inputs: compute(n) and ghost(n) interpolated between these cells; "
+              f"fixed cost per step (t0 of t0 + c n through the two smallest cells) "
+              f"{1e6 * serial.fixed():.0f} us; largest cell {1e9 * big[1] / big[0]:.0f} ns per "
+              f"atom-step and {1e9 * big[2]:.0f} ns per ghost-step.\n")
 
     # ---- the check at 2 ranks ----
     crow = []
@@ -448,6 +502,37 @@ def main(args):
                          "all but Comm, CPU per rank (ratio)", "model: compute",
                          "Comm CPU (2 ranks: least - most)", "model: pack / halo",
                          "wall", "model: step"], crow))
+
+    # ---- the check against the quiet 2-rank measurement of doc/performance.md ----
+    pack = read(getattr(args, "pack3d", None))
+    p1 = [r for r in pack if r["ranks"] == 1]
+    p2 = [r for r in pack if r["ranks"] == 2]
+    if p1 and p2:
+        N = p1[0]["atoms"]
+        G1, G2 = median([r["nghost_ave"] for r in p1]), median([r["nghost_max"] for r in p2])
+        cg = median([cpu(r, "comm") / (r["nghost_ave"] * r["steps"]) for r in p1])
+        run1, pair1, wall2, pair2 = (QUIET_PACK3D[k] for k in ("run1", "pair1", "wall2", "pair2"))
+        comm1 = cg * G1 / N                       # s per atom-step of the 1-rank run
+        rest1 = run1 - pair1 - comm1              # Modify, Other, Neigh, Output
+        msgs = 2 * swaps((int(p2[0]["grid_x"]), int(p2[0]["grid_y"]), int(p2[0]["grid_z"])),
+                         (p2[0]["box_x"], p2[0]["box_y"], p2[0]["box_z"]), p2[0]["ghost_cutoff"])
+        lat = (msgs + COLLECTIVES) * SHM["alpha"] / N
+        byt = BYTES_PER_GHOST * G2 / SHM["beta"] / N
+        model2 = (pair1 + rest1) / 2 + cg * G2 / N + lat + byt
+        md.append("\n### The model against the quiet 1- and 2-rank runs of doc/performance.md "
+                  "(3D packing, 32,000 spheres)\n")
+        md.append(table(["", "1 rank", "2 ranks", "speedup"], [
+            ["measured, quiet machine (doc/performance.md), ns per atom-step: run", f"{1e9 * run1:.1f}",
+             f"{1e9 * wall2:.1f}", f"{run1 / wall2:.2f}"],
+            ["measured, quiet machine: Pair", f"{1e9 * pair1:.1f}", f"{1e9 * pair2:.1f}", f"{pair1 / pair2:.2f}"],
+            ["ghosts per rank (max), counted here", f"{G1:.0f}", f"{G2:.0f}", ""],
+            ["model: Pair / 2 + rest / 2 + pack + latency + bytes", f"{1e9 * run1:.1f}",
+             f"{1e9 * (pair1 + rest1) / 2:.1f} + {1e9 * cg * G2 / N:.1f} + {1e9 * lat:.2f} + {1e9 * byt:.1f} = "
+             f"{1e9 * model2:.1f}", f"{run1 / model2:.2f}"]]))
+        md.append(f"\n(pack: {1e9 * cg:.0f} ns per ghost-step, from the 1-rank Comm time of the "
+                  f"runs in {os.path.basename(args.pack3d)}; {msgs} messages and "
+                  f"{COLLECTIVES} allreduces per step at {1e6 * SHM['alpha']:.1f} us, "
+                  f"{BYTES_PER_GHOST} B per ghost at {SHM['beta'] / 1e9:.0f} GB/s.)\n")
 
     # ---- strong scaling ----
     curves, srows = {}, []
@@ -526,11 +611,13 @@ def figures(folder, counts, ab, rcs, far, curves, wcurves):
         ax.errorbar([r["nlocal_ave"] for r in rs], [r["nghost_ave"] for r in rs],
                     yerr=[[r["nghost_ave"] - r["nghost_min"] for r in rs],
                           [r["nghost_max"] - r["nghost_ave"] for r in rs]],
-                    fmt="o", ms=4, capsize=2, label=f"measured {cell} ({int(rs[0]['atoms'])}), 1-16 ranks")
+                    fmt="o", ms=4, capsize=2,
+                    label=f"measured {cell} ({int(rs[0]['atoms'])}), {int(min(r['ranks'] for r in rs))}-"
+                          f"{int(max(r['ranks'] for r in rs))} ranks")
     ax.plot([x[2] for x in far], [x[0].ghosts_max(x[1]) for x in far], "kx", ms=5,
             label="lattice count, 64-1024 ranks (max)")
     nn = np.logspace(1.7, 6.1, 100)
-    ax.plot(nn, a * nn ** (2 / 3) + b, "k-", lw=1, label=f"surface fit {a:.2f} n^(2/3) + {b:.0f}")
+    ax.plot(nn, a * nn ** (2 / 3) + b, "k-", lw=1, label=f"surface fit (2-16 ranks) {a:.2f} n^(2/3) + {b:.0f}")
     ax.plot(nn, shell(nn, rcs[1]), "k--", lw=1, label=f"shell law, rc_eff {rcs[1]:.2f}")
     ax.set_xscale("log")
     ax.set_yscale("log")
