@@ -280,7 +280,9 @@ class Model:
     def __init__(self, serial):
         self.s = serial
 
-    def parts(self, cell, P, net, R=RANKS_PER_NODE):
+    def parts(self, cell, P, net, R=RANKS_PER_NODE, compact=True, scale=(1.0, 1.0)):
+        """scale: (alpha factor, beta factor) for the sensitivity table; compact False: the
+        ranks of a node scattered over the grid, so every ghost crosses the link"""
         n = cell.nlocal_max(P)
         G = cell.ghosts_max(P)
         comp = self.s.compute(n)
@@ -289,25 +291,31 @@ class Model:
         if P == 1:
             return out
         onnode = P <= R
-        link = SHM if onnode else NETWORKS[net]
+        link = dict(SHM if onnode else NETWORKS[net])
+        if not onnode:
+            link["alpha"] *= scale[0]
+            link["beta"] *= scale[1]
         out["latency"] = (cell.messages(P) + COLLECTIVES * math.ceil(math.log2(P))) * link["alpha"]
         if onnode:
             out["bytes"] = BYTES_PER_GHOST * G / link["beta"]
-        else:   # R ranks share the node's link: the node block's halo, all of it through it
+        elif compact:   # R ranks share the node's link: the node block's halo, all of it through it
             out["bytes"] = BYTES_PER_GHOST * cell.link_ghosts(P, R) * R / link["beta"]
+        else:
+            out["bytes"] = BYTES_PER_GHOST * G * R / link["beta"]
         return out
 
-    def time(self, cell, P, net, R=RANKS_PER_NODE):
-        p = self.parts(cell, P, net, R)
+    def time(self, cell, P, net, R=RANKS_PER_NODE, **kw):
+        p = self.parts(cell, P, net, R, **kw)
         return p["compute"] + p["pack"] + p["latency"] + p["bytes"]
 
-    def halo(self, cell, P, net, R=RANKS_PER_NODE):
-        p = self.parts(cell, P, net, R)
+    def halo(self, cell, P, net, R=RANKS_PER_NODE, **kw):
+        p = self.parts(cell, P, net, R, **kw)
         return p["pack"] + p["latency"] + p["bytes"]
 
-    def crossover_n(self, rc_eff, net, P, R=RANKS_PER_NODE, frac=0.5):
+    def crossover_n(self, rc_eff, net, P, R=RANKS_PER_NODE, frac=0.5, **kw):
         """atoms per rank (cubes) below which the halo takes more than frac of the step on P"""
-        f = lambda n: self.halo(Cubes(n, rc_eff), P, net, R) / self.time(Cubes(n, rc_eff), P, net, R) - frac
+        f = lambda n: (self.halo(Cubes(n, rc_eff), P, net, R, **kw)
+                       / self.time(Cubes(n, rc_eff), P, net, R, **kw) - frac)
         lo, hi = 1.0, 1e8
         if f(hi) > 0:
             return float("inf")
@@ -555,11 +563,23 @@ def main(args):
         row = [label]
         for net in NETWORKS:
             ts, hs = curves[(cell, net)]
-            over = [P for P, t, h in zip(RANKS, ts, hs) if h > 0.5 * t]
-            row += [f"{min(over)} ({N / min(over):.0f} per rank)" if over else "none up to 1024"]
+            share = [h / t for t, h in zip(ts, hs)]
+            over = [i for i, f in enumerate(share) if f > 0.5]
+            if not over:
+                row += ["none up to 1024"]
+                continue
+            i = over[0]   # between RANKS[i-1] and RANKS[i]: log-linear in P
+            if RANKS[i - 1] <= RANKS_PER_NODE:
+                row += [f"{RANKS[i]} ({100 * f1:.0f} %): as soon as the run leaves one node "
+                        f"(32 ranks: {100 * f0:.0f} %)"]
+                continue
+            f0, f1 = share[i - 1], share[i]
+            pstar = 2.0 ** (math.log2(RANKS[i - 1]) + (0.5 - f0) / (f1 - f0)
+                            * (math.log2(RANKS[i]) - math.log2(RANKS[i - 1])))
+            row += [f"{RANKS[i]} ({100 * f1:.0f} %); halves at ~{pstar:.0f} ranks, ~{N / pstar:.0f} per rank"]
         xrows.append(row)
     md.append("\n### Where the halo exchange first takes half of the step or more (model)\n")
-    md.append(table(["cell"] + [f"{net}: ranks (atoms per rank)" for net in NETWORKS], xrows))
+    md.append(table(["cell"] + [f"{net}: first power of 2 (halo share); interpolated" for net in NETWORKS], xrows))
 
     # ---- weak scaling ----
     wrows, wcurves = [], {}
@@ -577,9 +597,30 @@ def main(args):
     zrows = []
     for net in NETWORKS:
         for P in (64, 1024):
-            zrows.append([net, P] + [f"{model.crossover_n(rc_max, net, P, frac=f):.0f}" for f in (0.5, 0.2, 0.1)])
+            zrows.append([net, P] + [f"{model.crossover_n(rc_max, net, P, frac=f):.0f}" for f in (0.5, 0.3)])
     md.append("\n### Atoms per rank below which the halo takes more than a share of the step (model, cubes)\n")
-    md.append(table(["network", "ranks", "halo 50 %", "halo 20 %", "halo 10 %"], zrows))
+    md.append(table(["network", "ranks", "halo 50 %", "halo 30 %"], zrows))
+
+    vrows = []
+    variants = [("InfiniBand HDR", 32, True, (1, 1), "as above"),
+                ("InfiniBand HDR", 64, True, (1, 1), "64 ranks per node"),
+                ("InfiniBand HDR", 128, True, (1, 1), "128 ranks per node"),
+                ("InfiniBand HDR", 32, False, (1, 1), "ranks of a node scattered over the grid"),
+                ("InfiniBand HDR", 32, True, (3, 1), "latency x 3 (4.5 us)"),
+                ("InfiniBand HDR", 32, True, (1, 0.5), "bandwidth / 2 (10 GB/s: HDR100, EDR)"),
+                ("10 GbE", 32, True, (1, 1), "as above"),
+                ("10 GbE", 8, True, (1, 1), "8 ranks per node"),
+                ("10 GbE", 32, True, (1, 10), "bandwidth x 10 (100 GbE, TCP latency)")]
+    for net, R, compact, sc, what in variants:
+        kw = {"compact": compact, "scale": sc}
+        cube = Cubes(2000, rc_max)
+        e = model.time(cube, 1, net) / model.time(cube, 1024, net, R, **kw)
+        vrows.append([net, what, f"{model.crossover_n(rc_max, net, 1024, R, frac=0.5, **kw):.0f}",
+                      f"{model.crossover_n(rc_max, net, 1024, R, frac=0.3, **kw):.0f}",
+                      f"{100 * e:.0f}"])
+    md.append("\n### Sensitivity (model, cubes, 1024 ranks)\n")
+    md.append(table(["network", "variant", "atoms per rank for halo 50 %", "for halo 30 %",
+                     "weak-scaling efficiency at 2000 per rank %"], vrows))
 
     prow = []
     for nn in (500, 2000, 10000):
