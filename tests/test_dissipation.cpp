@@ -3,7 +3,7 @@
 // sum, half of each pair's power to each partner.  Against a pair-by-pair reference and a
 // two-body case worked by hand; summed over the atoms against the global vector (compute
 // pair) on one process and on 2 ranks (test_dissipation_np2), newton on and off, 2D and 3D;
-// zero for terms that do not dissipate; the /omp style against the plain one; the values of a step fix pair did not trigger refused.
+// zero for terms that do not dissipate; special bonds; the /omp style against the plain one; the values of a step fix pair did not trigger refused.
 #include "reference_model.h"
 
 #include "comm.h"
@@ -238,6 +238,44 @@ TEST(Trigger, ValuesOfTheTriggeredStep)
   ASSERT_GT(total(ten)[2], 1.0);
   for (size_t t = 0; t < ten.size(); t++)
     for (int k = 0; k < 3; k++) EXPECT_EQ(fifteen[t][k], ten[t][k]) << "atom " << t + 1;
+}
+
+/* ---------------------------------------------------------------------- */
+// special bonds scale a bonded pair's power by its lj factor, as its force (needs MOLECULE)
+
+TEST(SpecialBonds, ScaleTheBondedPairsPower)
+{
+  auto chain = [](const std::string &special) {
+    Lammps L;
+    if (!L.lmp->atom->avec_map->count("bond")) return std::vector<Power>();
+    // atoms 1-2 bonded and overlapping, 2-3 overlapping, 1-3 apart
+    L.cmds({"units lj", "atom_style hybrid sphere bond", "atom_modify map array",
+            "boundary f f f", "comm_modify vel yes", "region box block -10 10 -10 10 -10 10",
+            "create_box 1 box bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 4"});
+    for (const char *x : {"0 0 0", "1.9 0.1 0", "3.7 -0.2 0.1"})
+      L.cmd(std::string("create_atoms 1 single ") + x + " units box");
+    L.cmds({"set atom * diameter 2.0", "set atom * mass 1.0", "bond_style zero", "bond_coeff 1",
+            special, "create_bonds single/bond 1 1 2"});
+    set_motion(L, 1, {0.5, 0.2, -0.1}, {0.3, -0.2, 2.0});
+    set_motion(L, 2, {-0.4, 0.1, 0.0}, {0.0, 0.5, -1.0});
+    set_motion(L, 3, {0.0, -0.3, 0.2}, {1.0, 0.0, 0.0});
+    L.cmds({"pair_style gran/hooke/cohesive", "pair_coeff * * kn 1e3 gamman 10 gammas 30 mu 0.5",
+            "fix diss all pair 1 gran/hooke/cohesive dissipation 1", "run 0 post no"});
+    return per_atom(L, "diss");
+  };
+  const auto full = chain("special_bonds lj 1 1 1");
+  if (full.empty()) GTEST_SKIP() << "no atom style bond (LAMMPS without MOLECULE)";
+  const auto half = chain("special_bonds lj 0.5 1 1");
+  ASSERT_GT(full[0][0], 0.0);
+  ASSERT_GT(full[0][1], 0.0);
+  expect_power(half[0], {0.5 * full[0][0], 0.5 * full[0][1], 0.5 * full[0][2]},
+               1e-14 * full[0][2], "atom 1: the bonded pair alone");
+  expect_power(half[2], full[2], 1e-14 * full[2][2], "atom 3: no bonded pair");
+  // atom 2: half of the bonded pair's share and all of the other
+  for (int k = 0; k < 3; k++)
+    EXPECT_NEAR(half[1][k], full[1][k] - 0.5 * full[0][k], 1e-14 * full[1][2]) << "atom 2 " << k;
+  const auto off = chain("special_bonds lj 0 1 1");
+  expect_power(off[0], {0, 0, 0}, 0, "atom 1: the bonded pair switched off");
 }
 
 /* ---------------------------------------------------------------------- */
