@@ -13,7 +13,7 @@
       a broken line that must go): every output file and every later restart file equal, byte
       for byte
   test_checkpoint.py errors
-      the deck's errors name the variables
+      the deck's errors name the variables; a restart file cut short is not taken as complete
 Everything runs in a scratch folder under $GRANCOH_TMP (the build folder's tests/tmp).
 """
 import argparse
@@ -167,6 +167,14 @@ def errors(args, top):
     code, out = run(DECK2, folder, dict(v, steps=500, restartevery=300, resume="shearcell.restart.1"), 1,
                     expect_ok=False)
     check(code != 0 and "is at step 200: not a chunk end" in out, "a restart file off the chunk ends is an error")
+    # a restart file cut short (a kill while LAMMPS writes it) is not taken for a complete one
+    r1, r2 = (os.path.join(folder, f"shearcell.restart.{i}") for i in (1, 2))
+    check(lammps_run.newest_restart([r1, r2]) == (r2, 300), "the newest of two complete restart files")
+    data = open(r2, "rb").read()
+    for cut in (len(data) - 1, len(data) // 2, 40):
+        open(r2, "wb").write(data[:cut])
+        check(lammps_run.restart_step(r2) is None and lammps_run.newest_restart([r1, r2]) == (r1, 200),
+              f"a restart file cut to {cut} of {len(data)} bytes is incomplete: the other one is the newest")
 
 
 def main():
