@@ -137,7 +137,7 @@ add_deck_test(deck_dissipation_np2 ${CMAKE_SOURCE_DIR}/examples/dissipation/in.d
   --expect-files dissipation.heat.dump 1 --same-as-np 1 --rtol 1e-8 --atol 1e-6)
 
 # each area of the project registers its own tests in a file of its own
-foreach(area scene checkpoint crosscheck stability bench install python peer)
+foreach(area scene checkpoint crosscheck stability bench install python peer slurm)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake OPTIONAL)
 endforeach()
 

@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""examples/shearcell/slurm.sh under a real Slurm: a chain of jobs outlives the time limit.
+
+A private one-node Slurm (local_slurm.py) runs slurm.sh on the 2D shear cell with a time limit
+of one minute, shorter than the run; the jobs it chains must finish the run, and the outputs
+(wall.dat, layers.dat, the snapshots) must be byte for byte those of slurm.sh run once to the
+end outside Slurm with the same settings, which runs at the same time on the other core.
+Checked as well: every job but the last ended at its time limit, the last completed, each
+started from a later step than the one before, and no job is left.  Exit 77 (a CTest skip)
+with the reason where Slurm cannot be started.
+
+  check_slurm_chain.py [--steps N] [--restartevery N] [--keep]
+"""
+import argparse
+import filecmp
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(TOP, "tools"))
+import lammps_run  # noqa: E402
+from local_slurm import LocalSlurm, unavailable  # noqa: E402
+
+SCRIPT = os.path.join(TOP, "examples", "shearcell", "slurm.sh")
+
+
+def cell(args, run_dir):
+    """the environment slurm.sh reads: the 2D cell of 2209 discs, outputs often enough to compare"""
+    return lammps_run.environment(
+        DIM="2", NT="47", STEPS=str(args.steps), RESTARTEVERY=str(args.restartevery),
+        OUTEVERY="1000", LAYEREVERY="10000", SNAPEVERY=str(args.steps // 3), THERMO="20000",
+        RUN_DIR=run_dir, NP="1")
+
+
+def chain_log(run_dir):
+    with open(os.path.join(run_dir, "chain.txt")) as f:
+        return [line.split() for line in f if line.strip()]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--steps", type=int, default=480000, help="run length (about 2 min of one core)")
+    ap.add_argument("--restartevery", type=int, default=20000)
+    ap.add_argument("--keep", action="store_true", help="keep the folder of the run")
+    args = ap.parse_args()
+    why = unavailable()
+    if why:
+        print("SKIP: " + why)
+        return 77
+    work = os.path.abspath("slurm_chain")
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    ref_dir, chain_dir = os.path.join(work, "reference"), os.path.join(work, "chain")
+    os.makedirs(chain_dir)
+
+    # the reference: slurm.sh outside Slurm, one process from step 0 to the end
+    env = cell(args, ref_dir)
+    for k in [k for k in env if k.startswith("SLURM_")]:
+        del env[k]
+    env["SLURM_SUBMIT_DIR"] = TOP
+    ref_out = open(os.path.join(work, "reference.out"), "w")
+    ref = subprocess.Popen(["bash", SCRIPT], cwd=TOP, env=env, stdout=ref_out, stderr=subprocess.STDOUT)
+
+    t0 = time.time()
+    with LocalSlurm(os.path.join(work, "slurm")) as slurm:
+        first = slurm.sbatch(["--time=1", "--nodes=1", "--ntasks=1", "--ntasks-per-node=1",
+                              "--output=" + os.path.join(chain_dir, "slurm-%j.out"), SCRIPT],
+                             env=cell(args, chain_dir), cwd=TOP)
+        print(f"submitted job {first}: {args.steps} steps, a restart file every {args.restartevery}, "
+              "time limit 1 min", flush=True)
+        jobs = slurm.wait_idle(timeout=3600, poll=5)
+    print(f"the chain took {time.time() - t0:.0f} s", flush=True)
+    ref.wait(timeout=3600)
+    ref_out.close()
+
+    failures = []
+    order = sorted(jobs, key=int)
+    for j in order:
+        print(f"  job {j}: {jobs[j].get('JobState')} ({jobs[j].get('Reason')}), "
+              f"exit {jobs[j].get('ExitCode')}, ran {jobs[j].get('RunTime')}")
+    ran = [j for j in order if jobs[j].get("JobState") != "CANCELLED"]
+    states = [jobs[j].get("JobState") for j in ran]
+    if len(ran) < 2:
+        failures.append(f"only one job ran ({states}); if it completed, the run was too short to test "
+                        "the chain (make --steps larger)")
+    if states[-1:] != ["COMPLETED"] or any(s != "TIMEOUT" for s in states[:-1]):
+        failures.append(f"expected jobs ending at the time limit, then one completed: {states}")
+    dropped = [j for j in order if jobs[j].get("JobState") == "CANCELLED"]
+    if len(dropped) > 1 or (dropped and int(dropped[0]) < int(ran[-1])):
+        failures.append(f"only the follow-up of the last job may be dropped: cancelled {dropped}")
+
+    links = chain_log(chain_dir)
+    starts = [int(w[6]) for w in links if w[0] == "link"]
+    print("  chain.txt: " + "; ".join(" ".join(w) for w in links))
+    if links[-1][0] != "done" or len(starts) != len(ran) or starts[0] != 0 or \
+            any(b <= a for a, b in zip(starts, starts[1:])):
+        failures.append(f"chain.txt: expected a link per job from ever later steps, then done: {links}")
+    if ref.returncode != 0 or chain_log(ref_dir)[-1][0] != "done":
+        failures.append(f"the reference run failed (exit {ref.returncode}): see {work}/reference.out")
+
+    outputs = sorted(n for n in os.listdir(ref_dir) if n.endswith((".dat", ".png")))
+    if len([n for n in outputs if n.endswith(".png")]) < 3 or \
+            {"shearcell.wall.dat", "shearcell.layers.dat"} - set(outputs):
+        failures.append(f"the reference lacks outputs: {outputs}")
+    for name in outputs:
+        other = os.path.join(chain_dir, name)
+        if not os.path.exists(other):
+            failures.append(f"{name}: missing in the chain's folder")
+        elif not filecmp.cmp(os.path.join(ref_dir, name), other, shallow=False):
+            failures.append(f"{name}: differs from the uninterrupted run's")
+    extra = sorted(n for n in os.listdir(chain_dir) if n.endswith((".dat", ".png")) and n not in outputs)
+    if extra:
+        failures.append(f"files the uninterrupted run does not write: {extra}")
+    print(f"  compared {len(outputs)} output files byte for byte")
+
+    for f in failures:
+        print("FAIL: " + f)
+    if not failures:
+        print(f"ok: {len(ran)} jobs finished the run; outputs identical to one uninterrupted run")
+        if not args.keep:
+            shutil.rmtree(work, ignore_errors=True)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
