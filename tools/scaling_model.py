@@ -52,6 +52,7 @@ NETWORKS = {   # assumptions, not measurements
 }
 SHM = {"alpha": 0.5e-6, "beta": 5e9}    # on one node: shared memory (assumption)
 RANKS_PER_NODE = 32                     # examples/shearcell/slurm.sh: --ntasks-per-node=32
+MAPPING = "cart"                        # the decks set no processors command: LAMMPS's default
 # doc/performance.md, "Same physics" table, 3D 32000 spheres, quiet machine (load 0.70): the
 # whole loop and Pair, CPU ns per atom-step on 1 rank; on 2 ranks the wall time of the run and
 # Pair CPU (time per rank over all N atoms)
@@ -210,9 +211,27 @@ class Cell:
     def messages(self, P):
         return 2 * swaps(self.counts(P)[0], self.box, self.rc)
 
-    def link_ghosts(self, P, R):
-        """ghosts that cross a node's link per rank: the node block's ghosts / R"""
-        return self.ghosts_max(P // R) / R
+    def link_ghosts(self, P, R, mapping="cart"):
+        """ghosts that cross a node's link per rank: the node block's ghosts / R.  mapping
+        "cart": LAMMPS's default (map cart: rank = (x Py + y) Pz + z, so a node holds R ranks
+        consecutive in z, then y); "twolevel": a compact block (processors grid twolevel)"""
+        if mapping == "twolevel":
+            return self.ghosts_max(P // R) / R
+        key = ("cart", P, R)
+        if key not in self.cache:
+            grid = self.counts(P)[0]
+            b = cart_block(grid, R)
+            nodes = tuple(g // k for g, k in zip(grid, b))
+            self.cache[key] = float(lattice_counts(self.nt, self.nz, nodes, self.rc)[:, 1].max())
+        return self.cache[key] / R
+
+
+def cart_block(grid, R):
+    """the ranks of a node under LAMMPS's default map cart: R consecutive ranks, z fastest"""
+    bz = min(grid[2], R)
+    by = min(grid[1], max(R // bz, 1))
+    bx = min(grid[0], max(R // (bz * by), 1))
+    return bx, by, bz
 
 
 def atoms_of(nt, nz):
@@ -236,8 +255,15 @@ class Cubes:
     def messages(self, P):
         return SWAPS
 
-    def link_ghosts(self, P, R):
-        return shell(self.n * R, self.rc) / R
+    def link_ghosts(self, P, R, mapping="cart"):
+        if mapping == "twolevel":
+            return shell(self.n * R, self.rc) / R
+        b = cart_block(lammps_grid(P, (1.0, 1.0, 1.0)), R)
+        side = (self.n / DENSITY) ** (1.0 / 3.0)
+        vol = 1.0
+        for k in b:
+            vol *= k * side + 2.0 * self.rc
+        return DENSITY * (vol - R * side ** 3) / R
 
 
 # ---- the model ----------------------------------------------------------------------------
@@ -280,9 +306,11 @@ class Model:
     def __init__(self, serial):
         self.s = serial
 
-    def parts(self, cell, P, net, R=RANKS_PER_NODE, compact=True, scale=(1.0, 1.0)):
+    def parts(self, cell, P, net, R=RANKS_PER_NODE, compact=True, scale=(1.0, 1.0), mapping=None):
         """scale: (alpha factor, beta factor) for the sensitivity table; compact False: the
-        ranks of a node scattered over the grid, so every ghost crosses the link"""
+        ranks of a node scattered over the grid, so every ghost crosses the link; mapping:
+        "cart" (LAMMPS's default) or "twolevel" (compact node blocks), MAPPING unless given"""
+        mapping = mapping or MAPPING
         n = cell.nlocal_max(P)
         G = cell.ghosts_max(P)
         comp = self.s.compute(n)
@@ -299,7 +327,7 @@ class Model:
         if onnode:
             out["bytes"] = BYTES_PER_GHOST * G / link["beta"]
         elif compact:   # R ranks share the node's link: the node block's halo, all of it through it
-            out["bytes"] = BYTES_PER_GHOST * cell.link_ghosts(P, R) * R / link["beta"]
+            out["bytes"] = BYTES_PER_GHOST * cell.link_ghosts(P, R, mapping) * R / link["beta"]
         else:
             out["bytes"] = BYTES_PER_GHOST * G * R / link["beta"]
         return out
@@ -546,6 +574,8 @@ def main(args):
     curves, srows = {}, []
     for cell, N, label in CELLS:
         c = Cell(*(int(v) for v in cell.split("x")))
+        curves[(cell, "HDR twolevel")] = ([model.time(c, P, "InfiniBand HDR", mapping="twolevel") for P in RANKS],
+                                          [model.halo(c, P, "InfiniBand HDR", mapping="twolevel") for P in RANKS])
         for net in NETWORKS:
             ts = [model.time(c, P, net) for P in RANKS]
             hs = [model.halo(c, P, net) for P in RANKS]
@@ -561,7 +591,7 @@ def main(args):
     xrows = []
     for cell, N, label in CELLS:
         row = [label]
-        for net in NETWORKS:
+        for net in list(NETWORKS) + ["HDR twolevel"]:
             ts, hs = curves[(cell, net)]
             share = [h / t for t, h in zip(ts, hs)]
             over = [i for i, f in enumerate(share) if f > 0.5]
@@ -569,17 +599,18 @@ def main(args):
                 row += ["none up to 1024"]
                 continue
             i = over[0]   # between RANKS[i-1] and RANKS[i]: log-linear in P
+            f0, f1 = share[i - 1], share[i]
             if RANKS[i - 1] <= RANKS_PER_NODE:
                 row += [f"{RANKS[i]} ({100 * f1:.0f} %): as soon as the run leaves one node "
                         f"(32 ranks: {100 * f0:.0f} %)"]
                 continue
-            f0, f1 = share[i - 1], share[i]
             pstar = 2.0 ** (math.log2(RANKS[i - 1]) + (0.5 - f0) / (f1 - f0)
                             * (math.log2(RANKS[i]) - math.log2(RANKS[i - 1])))
             row += [f"{RANKS[i]} ({100 * f1:.0f} %); halves at ~{pstar:.0f} ranks, ~{N / pstar:.0f} per rank"]
         xrows.append(row)
     md.append("\n### Where the halo exchange first takes half of the step or more (model)\n")
-    md.append(table(["cell"] + [f"{net}: first power of 2 (halo share); interpolated" for net in NETWORKS], xrows))
+    md.append(table(["cell"] + [f"{net}: first power of 2 (halo share); interpolated"
+                                for net in list(NETWORKS) + ["HDR, compact node blocks (twolevel)"]], xrows))
 
     # ---- weak scaling ----
     wrows, wcurves = [], {}
@@ -602,17 +633,19 @@ def main(args):
     md.append(table(["network", "ranks", "halo 50 %", "halo 30 %"], zrows))
 
     vrows = []
-    variants = [("InfiniBand HDR", 32, True, (1, 1), "as above"),
-                ("InfiniBand HDR", 64, True, (1, 1), "64 ranks per node"),
-                ("InfiniBand HDR", 128, True, (1, 1), "128 ranks per node"),
-                ("InfiniBand HDR", 32, False, (1, 1), "ranks of a node scattered over the grid"),
-                ("InfiniBand HDR", 32, True, (3, 1), "latency x 3 (4.5 us)"),
-                ("InfiniBand HDR", 32, True, (1, 0.5), "bandwidth / 2 (10 GB/s: HDR100, EDR)"),
-                ("10 GbE", 32, True, (1, 1), "as above"),
-                ("10 GbE", 8, True, (1, 1), "8 ranks per node"),
-                ("10 GbE", 32, True, (1, 10), "bandwidth x 10 (100 GbE, TCP latency)")]
-    for net, R, compact, sc, what in variants:
-        kw = {"compact": compact, "scale": sc}
+    variants = [("InfiniBand HDR", 32, True, (1, 1), "cart", "as above (LAMMPS's default map cart)"),
+                ("InfiniBand HDR", 32, True, (1, 1), "twolevel", "compact node blocks (processors grid twolevel)"),
+                ("InfiniBand HDR", 64, True, (1, 1), "cart", "64 ranks per node"),
+                ("InfiniBand HDR", 128, True, (1, 1), "cart", "128 ranks per node"),
+                ("InfiniBand HDR", 32, False, (1, 1), "cart", "every ghost through the link (worst placement)"),
+                ("InfiniBand HDR", 32, True, (3, 1), "cart", "latency x 3 (4.5 us)"),
+                ("InfiniBand HDR", 32, True, (1, 0.5), "cart", "bandwidth / 2 (10 GB/s: HDR100, EDR)"),
+                ("10 GbE", 32, True, (1, 1), "cart", "as above"),
+                ("10 GbE", 32, True, (1, 1), "twolevel", "compact node blocks"),
+                ("10 GbE", 8, True, (1, 1), "cart", "8 ranks per node"),
+                ("10 GbE", 32, True, (1, 10), "cart", "bandwidth x 10 (100 GbE, TCP latency)")]
+    for net, R, compact, sc, mapping, what in variants:
+        kw = {"compact": compact, "scale": sc, "mapping": mapping}
         cube = Cubes(2000, rc_max)
         e = model.time(cube, 1, net) / model.time(cube, 1024, net, R, **kw)
         vrows.append([net, what, f"{model.crossover_n(rc_max, net, 1024, R, frac=0.5, **kw):.0f}",
@@ -673,9 +706,13 @@ def figures(folder, counts, ab, rcs, far, curves, wcurves):
         fig, axs = plt.subplots(1, 2, figsize=(9, 3.6), dpi=100, sharey=True)
         for ax, net in zip(axs, NETWORKS):
             if kind == "strong":
-                for cell, N, label in CELLS:
+                for k, (cell, N, label) in enumerate(CELLS):
                     ts, _ = curves[(cell, net)]
-                    ax.plot(RANKS, [ts[0] / t for t in ts], "o-", ms=3, label=label)
+                    ax.plot(RANKS, [ts[0] / t for t in ts], "o-", ms=3, color=f"C{k}", label=label)
+                    if net == "InfiniBand HDR":
+                        ts, _ = curves[(cell, "HDR twolevel")]
+                        ax.plot(RANKS, [ts[0] / t for t in ts], "--", lw=1, color=f"C{k}",
+                                label="  same, compact node blocks" if k == 0 else None)
                 ax.plot(RANKS, RANKS, "k:", lw=1, label="ideal")
                 ax.set_yscale("log", base=2)
             else:
@@ -685,7 +722,7 @@ def figures(folder, counts, ab, rcs, far, curves, wcurves):
             ax.axvline(RANKS_PER_NODE, color="gray", lw=0.8, ls="--")
             ax.set_xscale("log", base=2)
             ax.set_title(f"{kind} scaling, {net} (model)", fontsize=9)
-            ax.set_xlabel("MPI ranks (32 per node; dashed: one node)")
+            ax.set_xlabel("MPI ranks (32 per node; grey line: one node)")
             ax.grid(alpha=0.3, which="both")
         axs[0].set_ylabel("speedup over 1 rank" if kind == "strong" else "efficiency t(1)/t(P) %")
         axs[0].legend(fontsize=7)
