@@ -467,12 +467,13 @@ def main(args):
                      f"{geo[:, 1].mean():.0f} / {geo[:, 1].max():.0f}",
                      f"{a * nn ** (2 / 3) + b:.0f}", f"{shell(nn, rc_ave):.0f} / {shell(nn, rc_max):.0f}",
                      f"{geo[:, 0].max() / nn:.3f}", c.messages(P),
+                     f"{RANKS_PER_NODE * c.link_ghosts(P, RANKS_PER_NODE, 'cart'):.0f} / "
                      f"{c.ghosts_max(P // RANKS_PER_NODE):.0f}"])
     md.append("\n### 64-1024 ranks: the lattice count on LAMMPS's grid, the fit, the shell law\n")
     md.append(table(["cell", "atoms", "ranks", "grid (LAMMPS's rule)", "n = N/P",
                      "lattice ghosts ave / max", "surface fit G", "shell law ave / max",
                      "Nlocal max / ave", "messages per step (fwd + rev)",
-                     "ghosts of a 32-rank node block"], rows))
+                     "ghosts of a 32-rank node block: default / compact"], rows))
 
     # ---- parameters from the timed runs ----
     one = [r for r in timed if r["ranks"] == 1]
