@@ -1,7 +1,8 @@
 """The scaling model of the 3D shear cell (doc/scaling.md): `tools/scaling model` runs main().
 
-Inputs: the counts CSV of `tools/scaling measure` (1 to 16 ranks, oversubscribed: counts only)
-and the timed CSV (1 and 2 ranks, CPU times).  Output: the tables (markdown) and figures of
+Inputs: the counts CSV of `tools/scaling measure` (1 to 64 ranks, oversubscribed: counts
+only), the timed CSV (1 and 2 ranks, CPU times) and, if there, the pack3d CSV (the check
+against doc/performance.md's quiet 2-rank run).  Output: the tables (markdown) and figures of
 doc/scaling.md.  numpy for the model; matplotlib only for the figures.
 
 time per step on P ranks (the slowest rank sets the pace), n = N / P atoms per rank:
@@ -18,8 +19,9 @@ time per step on P ranks (the slowest rank sets the pace), n = N / P atoms per r
 G: ghosts of the slowest rank, counted on the lattice the deck builds and the grid LAMMPS
 picks (the counts of every measured run agree exactly); the surface law G = a n^(2/3) + b
 fitted to the measured counts is reported beside it.  G_link: the ghosts that cross the
-network: the R ranks of a node share one link and hold a compact block (LAMMPS `processors *
-* * grid twolevel` or `numa` places them so), so the link carries the halo of that block.
+network: the R ranks of a node share one link, which carries the halo of their block of
+sub-domains: R ranks consecutive in LAMMPS's default map cart (z fastest, then y), or a
+compact block (`processors * * * grid twolevel R * * *`) as the variant.
 On one node (P <= R) the messages go through shared memory: alpha_shm, beta_shm.  Weak
 scaling: cubic sub-domains of n atoms, ghosts from the shell law with the rc that fits the
 lattice counts of the slowest ranks.
