@@ -18,17 +18,23 @@
 # jobs and the step each started from.  At most RESTARTEVERY steps per job are lost: choose it so
 # that a chunk takes a few minutes (sizing below).
 #
-# Sizing (measured: ~1.4e6 atom-steps per second per core in 3D, ~6e6 in 2D):
+# Sizing (measured on one core: ~1e7 atom-steps per CPU second in 3D above 10^4 spheres, ~2e7
+# in 2D; doc/scaling.md, doc/performance.md):
 #   atoms       = (NT + 1) * NT * NZ                  (NT=71, NZ=64: 327 000)
 #   one cycle   ~ 0.3 * NT / v_fr time units = 3000 * NT / v_fr steps at dt = 1e-4
 #                 (the stick-slip period grows with the height NT; 2D: 8 time units at NT=27)
-#   core-hours  ~ atoms * steps / 1.4e6 / 3600         (327 000 atoms x 1e6 steps: ~65)
-#   ranks       : keep 2000 atoms per rank or more; beyond that the halo exchange dominates
-#                 (the log's "MPI processor grid" line shows how LAMMPS split the box).
-#   memory      : well under 1 GB per rank.
+#   core-hours  ~ atoms * steps / 1e7 / 3600           (327 000 atoms x 1e6 steps: ~9)
+#   ranks       : one node (<= 32 ranks): >= 2000 atoms per rank (exchange <= 30 % of a step).
+#                 Across nodes (InfiniBand class, 32 ranks per node): >= 10000 atoms per rank
+#                 (exchange 25-35 %, weak efficiency ~70 % up to 1024 ranks); at ~2000 per rank
+#                 the exchange takes half of the step: the floor, not the target.  327 000
+#                 atoms: 32 ranks on one node, or 2-4 nodes (64-128 ranks, 5100-2600 per rank,
+#                 exchange 31-45 %).  On Ethernet (10 GbE) stay on one node.  The model and
+#                 its measurements: doc/scaling.md.
+#   memory      : ~0.3 kB per atom plus ~4 MB per rank (1e6 spheres: 374 MB on 16 ranks).
 #   checkpoints : a restart file holds ~160 bytes per atom (measured: 362 kB for the 2D cell of
-#                 2256 discs; 52 MB at 327 000); RESTARTEVERY 20000 (the default) is a chunk of
-#                 ~2.5 min at 327 000 atoms on 32 cores: a job loses at most that.
+#                 2256 discs; 52 MB at 327 000); RESTARTEVERY 100000 (the default) is a chunk of
+#                 ~2 min at 327 000 atoms on 32 cores: a job loses at most that.
 #SBATCH --job-name=shearcell
 #SBATCH --nodes=1
 #SBATCH --ntasks-per-node=32
@@ -60,7 +66,7 @@ from_step=${resume#* }
 [ -n "$resume" ] || from_step=0
 if [ "$CHAIN_LINK" -gt 1 ] && [ "$(tail -n 1 chain.txt | awk '{print $7}')" = "$from_step" ]; then
   echo "slurm.sh: job ${CHAIN_LINK} of the chain would start from step $from_step again: the last" \
-       "job wrote no restart file (RESTARTEVERY=${RESTARTEVERY:-20000} too large for its time limit?)" >&2
+       "job wrote no restart file (RESTARTEVERY=${RESTARTEVERY:-100000} too large for its time limit?)" >&2
   exit 1
 fi
 echo "link $CHAIN_LINK job ${SLURM_JOB_ID:-local} from step $from_step $(date -u +%FT%TZ)" >> chain.txt
@@ -83,7 +89,7 @@ export OMP_NUM_THREADS=1
 args=(-in "$deck" -log "log.lammps.$CHAIN_LINK" -var shearcell "$here/in.shearcell"
       -var out shearcell -var NT "${NT:-47}" -var NZ "${NZ:-32}"
       -var p "${P:-1e4}" -var vfr "${VFR:-0.5}" -var steps "${STEPS:-600000}"
-      -var restartevery "${RESTARTEVERY:-20000}" -var outevery "${OUTEVERY:-100}"
+      -var restartevery "${RESTARTEVERY:-100000}" -var outevery "${OUTEVERY:-100}"
       -var layerevery "${LAYEREVERY:-1000}" -var snapevery "${SNAPEVERY:-100000}"
       -var thermo "${THERMO:-10000}")
 [ -z "$resume" ] || args+=(-var resume "${resume% *}")
