@@ -38,3 +38,8 @@ add_checkpoint_test(checkpoint_errors PLAIN ${checkpoint}/test_checkpoint.py err
 # it; or its whole process group, as a lost node), started again: the same files byte for byte
 add_checkpoint_test(checkpoint_sweep_kill PLAIN ${checkpoint}/test_sweep_kill.py)
 add_checkpoint_test(checkpoint_sweep_kill_group_np2 PLAIN ${checkpoint}/test_sweep_kill.py --group --np 2)
+# the disorder options: a poured polydisperse packing settled under the load before the shear;
+# chunks of 200 steps, so that runs resume inside the load ramp's first 500 steps too (a resumed
+# run settles no more and takes the full load, as the settled run did)
+add_checkpoint_test(checkpoint_resume_poured PLAIN ${checkpoint}/test_checkpoint.py resume
+  --var packing poured --var poly 0.1 --var settle 500 --var restartevery 200 --var steps 1000)
