@@ -53,6 +53,12 @@ export CHAIN_LINK=$((${CHAIN_LINK:-0} + 1))
 chain_max=${CHAIN_MAX:-50}
 mkdir -p "$RUN_DIR" && cd "$RUN_DIR"
 
+# a job at its time limit is TIMEOUT (and its follow-up free to start) while its processes may
+# still be dying: wait until they are gone before touching the run's files
+if [ -n "${CHAIN_PREV:-}" ]; then
+  while [ -n "$(squeue -h -j "$CHAIN_PREV" -t CG,R,S 2>/dev/null)" ]; do sleep 2; done
+fi
+
 # the newest complete restart file of this run (a file cut short by a kill does not count)
 resume=$(/usr/bin/python3 - "$top/tools" <<'EOF'
 import sys
@@ -76,7 +82,7 @@ if [ -n "${SLURM_JOB_ID:-}" ] && [ "$CHAIN_LINK" -lt "$chain_max" ]; then
   # the follow-up asks for what this job has: nodes, tasks, time limit, partition
   limit=$(squeue -h -j "$SLURM_JOB_ID" -o %l)
   per_node=${SLURM_NTASKS_PER_NODE:-$((SLURM_NTASKS / SLURM_JOB_NUM_NODES))}
-  next=$(cd "$top" && sbatch --parsable --dependency=afternotok:"$SLURM_JOB_ID" --kill-on-invalid-dep=yes \
+  next=$(cd "$top" && CHAIN_PREV=$SLURM_JOB_ID sbatch --parsable --dependency=afternotok:"$SLURM_JOB_ID" --kill-on-invalid-dep=yes \
     --nodes="$SLURM_JOB_NUM_NODES" --ntasks="$SLURM_NTASKS" --ntasks-per-node="${per_node%%(*}" \
     --time="$limit" ${SLURM_CPUS_PER_TASK:+--cpus-per-task="$SLURM_CPUS_PER_TASK"} \
     ${SLURM_JOB_PARTITION:+--partition="$SLURM_JOB_PARTITION"} \

@@ -67,7 +67,19 @@ def main():
     ref = subprocess.Popen(["bash", SCRIPT], cwd=TOP, env=env, stdout=ref_out, stderr=subprocess.STDOUT)
 
     t0 = time.time()
-    with LocalSlurm(os.path.join(work, "slurm")) as slurm:
+    slurm = LocalSlurm(os.path.join(work, "slurm"))
+    try:
+        slurm.start()
+    except RuntimeError as e:    # a machine where the daemons cannot run (no root, no network)
+        slurm.stop()
+        ref.kill()
+        print(f"SKIP: Slurm could not be started here: {e}")
+        for log in ("munged.out", "slurmctld.out", "slurmd.out", "slurmctld.log", "slurmd.log"):
+            path = os.path.join(work, "slurm", log)
+            if os.path.exists(path):
+                print(f"--- {log}:\n" + open(path).read()[-1500:])
+        return 77
+    with slurm:
         first = slurm.sbatch(["--time=1", "--nodes=1", "--ntasks=1", "--ntasks-per-node=1",
                               "--output=" + os.path.join(chain_dir, "slurm-%j.out"), SCRIPT],
                              env=cell(args, chain_dir), cwd=TOP)

@@ -182,7 +182,7 @@ class LocalSlurm:
         self.procs = []
 
     def __enter__(self):
-        return self.start()
+        return self if self.procs else self.start()
 
     def __exit__(self, *exc):
         self.stop()
