@@ -5,8 +5,9 @@
 # interrupted ensemble goes on where it stopped when this is called again with the same OUTDIR.
 #   examples/shearcell/disorder.sh [OUTDIR] [part ...]
 # parts: small (729 discs: NT 27), medium (2209: NT 47), large (5041: NT 71): lattice, jitter
-# 0.1, poly 0.1 and poured; ladder: jitter and poly 0.02 and 0.05 at 729 discs; default small
-# medium.
+# 0.1, poly 0.1 and poured; ladder: jitter and poly 0.02 and 0.05 at 729 discs; fine: jitter and
+# poly 0.005 at 729 discs (gaps of 2r (s - 1) = 0.014 and 0.01, below the attraction range);
+# default small medium.
 # The deck is copied to OUTDIR/in.shearcell on the first call and that copy is run by every
 # later call, so that edits of the deck in the checkout do not mix into one ensemble.
 # Every run first settles under the load for 50000 steps (settle), then shears.
@@ -47,6 +48,13 @@ for part in $parts; do
         "$sweep" "$deck" "$out/NT27_vfr$vfr/jitter" "${fixed[@]}" --var jitter 0.02,0.05 --var seed "$seeds"
         "$sweep" "$deck" "$out/NT27_vfr$vfr/poly" "${fixed[@]}" --var poly 0.02,0.05 --var seed "$seeds"
       done ;;
-    *) echo "disorder.sh: unknown part $part (small, medium, large, ladder)" >&2; exit 1 ;;
+    fine) # the smallest disorder: the lattice's bonds are still within reach at the start
+      for vfr in 5 0.5; do
+        if [ $vfr = 5 ]; then steps=150000 every=20; else steps=400000 every=50; fi
+        fixed=("${common[@]}" --set NT 27 --set vfr $vfr --set steps $steps --set outevery $every)
+        "$sweep" "$deck" "$out/NT27_vfr$vfr/jitter" "${fixed[@]}" --var jitter 0.005 --var seed "$seeds"
+        "$sweep" "$deck" "$out/NT27_vfr$vfr/poly" "${fixed[@]}" --var poly 0.005 --var seed "$seeds"
+      done ;;
+    *) echo "disorder.sh: unknown part $part (small, medium, large, ladder, fine)" >&2; exit 1 ;;
   esac
 done
