@@ -16,6 +16,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix.h"
+#include "fix_nve_sphere.h"
 #include "force.h"
 #include "math_const.h"
 #include "memory.h"
@@ -291,10 +292,37 @@ void PairGranHookeCohesive::init_style()
       if (force->special_lj[k] != 1.0) special_on = 1;
   update_terms();
   check_timestep();
+  check_integrators();
 
   overlap_warned = 0;
   pending_warning.clear();
   pending_error.clear();
+}
+
+/* ----------------------------------------------------------------------
+   LAMMPS's fix nve/sphere/omp (4 Feb 2025, 4 Jul 2026) accepts the disc
+   keyword but integrates with a sphere's inertia, 0.4 m r^2, not 0.5: under
+   -sf omp the discs of a 2d deck would spin 25 % too fast, and the friction
+   would be wrong without a word.  FixNVESphere keeps the keyword's inertia.
+------------------------------------------------------------------------- */
+
+namespace {
+struct InertiaOf : public FixNVESphere {
+  static double prefactor(const FixNVESphere *fix) { return fix->*(&InertiaOf::inertia); }
+};
+}    // namespace
+
+void PairGranHookeCohesive::check_integrators()
+{
+  if (domain->dimension != 2) return;
+  for (const auto &fix : modify->get_fix_by_style("^nve/sphere/omp$"))
+    if (InertiaOf::prefactor(static_cast<const FixNVESphere *>(fix)) == 0.5)
+      error->all(FLERR,
+                 "Pair gran/hooke/cohesive: fix {} nve/sphere/omp ignores its disc keyword "
+                 "(LAMMPS's OPENMP version integrates discs with a sphere's inertia, "
+                 "0.4 m r^2): give it without the omp suffix, between 'suffix off' and "
+                 "'suffix on'",
+                 fix->id);
 }
 
 /* ----------------------------------------------------------------------

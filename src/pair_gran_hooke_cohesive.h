@@ -97,6 +97,7 @@ class PairGranHookeCohesive : public Pair {
   void check_pair_modify();
   void update_terms();
   void check_timestep();
+  void check_integrators();
   virtual void bind_kernels();
   int kernel_index() const;
   void update_growth();

@@ -183,6 +183,9 @@ if(GRANCOH_OMP)
     add_deck_test(deck_omp_${cell}_mpi NEEDS OPENMP ${decks}/${cell}_mpi.in --np 2 --var threads 2
       --same-as-np 1 --rtol 1e-8 --expect "gran/hooke/cohesive/omp")
   endforeach()
+  # LAMMPS's fix nve/sphere/omp integrates discs as spheres whatever 'disc' says: refused by name
+  add_deck_test(deck_omp_disc_integrator_refused NEEDS OPENMP ${decks}/two_discs.in --var omp 1
+    --expect-error "fix 1 nve/sphere/omp ignores its disc keyword")
 endif()
 
 # the plugin's sources are formatted as LAMMPS's .clang-format says (tools/format fixes them)
