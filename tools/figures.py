@@ -146,7 +146,7 @@ def ensemble(args):
     for table in args.tables:
         rows += list(csv.DictReader(open(table)))
     rows = [r for r in rows if r.get(args.y) not in (None, "", "nan")
-            and all(r.get(c) == v for c, v in args.where)]
+            and all(r.get(c) in v.split(",") for c, v in args.where)]
     fig, ax = plt.subplots(figsize=(6.5, 5))
     labels = sorted({series_label(r, args.by) for r in rows}, key=lambda s: (s != "lattice", s))
     for label, marker in zip(labels, "osd^v<>p*h"):
@@ -222,7 +222,8 @@ def main():
     a.add_argument("--x", default="N")
     a.add_argument("--y", default="period")
     a.add_argument("--by", action="append", default=[], help="columns that tell the series apart")
-    a.add_argument("--where", nargs=2, action="append", default=[], metavar=("COL", "VALUE"))
+    a.add_argument("--where", nargs=2, action="append", default=[], metavar=("COL", "VALUES"),
+                   help="only rows whose COL is one of the comma-separated VALUES ('0.1,' : 0.1 or empty)")
     a.add_argument("--reference", type=float, help="draw x^REFERENCE through the lattice's first point")
     a.add_argument("--title")
     a.add_argument("-o", "--output", required=True)

@@ -157,6 +157,10 @@ def run_table(folders, drop, tmin, smooth=0.1):
             # how far the top row rose over the run: a dilating (disordered) packing rises by a
             # few r without leaving the wall, so look at it beside cell_ok
             row["rise"] = float(d["ytop"][-1] - d["ytop"][0]) if "ytop" in d else float("nan")
+            # where the cell shears: the mean vx of the bulk over the run over v_fr, about 1/2
+            # for a shear spread over the height, 1 for a slab that slides on the wall as a block
+            row["slab_v"] = float(np.mean(d["vslab"]) / float(params["vfr"])) \
+                if "vslab" in d and float(params.get("vfr", 0)) else float("nan")
             if "p" in params:
                 pn = float(params["p"])
                 ok = ok and abs(row["normal_mean"] - pn) <= 0.2 * pn
@@ -169,7 +173,7 @@ def run_table(folders, drop, tmin, smooth=0.1):
 
 # the quantities ensemble() averages over seeds
 ENSEMBLE_KEYS = ("events", "first", "critical", "period", "drop", "mean", "mean_all", "normal_mean",
-                 "cycles", "rise")
+                 "cycles", "rise", "slab_v")
 
 
 def mean_se(values):

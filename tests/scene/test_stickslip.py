@@ -105,7 +105,7 @@ class SweepTable(unittest.TestCase):
         os.makedirs(folder)
         ytop = np.full_like(t, 46.7)
         ytop[-1] = ytop_end
-        rows = np.column_stack([np.round(t / 1e-4), t, s, np.full_like(t, normal), 0 * t, ytop])
+        rows = np.column_stack([np.round(t / 1e-4), t, s, np.full_like(t, normal), 0 * t + 0.25, ytop])
         np.savetxt(os.path.join(folder, "run.wall.dat"), rows, header="fix ave/time")
         json.dump({"p": p, "vfr": "0.5"}, open(os.path.join(folder, "params.json"), "w"))
         open(os.path.join(folder, "done"), "w").write("12.5 s wall clock\n")
@@ -121,6 +121,7 @@ class SweepTable(unittest.TestCase):
         self.assertEqual([rows[n]["cell_ok"] for n in ("p1e4", "thrown", "unloaded")], [1, 0, 0])
         self.assertAlmostEqual(rows["p1e4"]["period"], 3.0, delta=0.05)
         self.assertEqual(rows["p1e4"]["wallclock_s"], 12.5)
+        self.assertEqual(rows["p1e4"]["slab_v"], 0.5)    # mean vslab 0.25 at v_fr 0.5
 
 
 class Ensemble(unittest.TestCase):
