@@ -30,7 +30,7 @@ add_stability_deck(stability_stiff_springs ${energy_deck} --var NT 13 --var vfr 
 add_stability_deck(stability_load_too_large ${energy_deck} --var NT 9 --var p 1e7 --var vfr 5
   --var nrun 1000 --may-fail
   --first "WARNING: Pair gran/hooke/cohesive: overlap [0-9.e+-]+ of atoms [0-9]+ and [0-9]+ exceeds overlap/warn 0.25")
-add_stability_deck(stability_deep_overlap_start ${energy_deck} --var NT 13 --var jitter 0.8
+add_stability_deck(stability_deep_overlap_start ${energy_deck} --var NT 13 --var displace 0.8
   --var nrun 1000 --may-fail
   --first "WARNING: Pair gran/hooke/cohesive: overlap [0-9.e+-]+ of atoms [0-9]+ and [0-9]+ exceeds overlap/warn 0.25 of R_i \\+ R_j = 2 at step 0")
 add_stability_deck(stability_coincident_start ${energy_deck} --var NT 13 --var coincide 1

@@ -31,8 +31,14 @@ def check(ok, what):
         failures.append(what)
 
 
+# the kill must land in the middle of NT9: it comes as soon as the first restart file (step 1000)
+# is complete, and 60 chunks leave a loaded machine time to deliver it (10 chunks, 0.2 s of run,
+# were over before the kill once)
+STEPS = 60000
+
+
 def command(folder, np):
-    return [sys.executable, SWEEP, DECK, folder, "--var", "NT", "9,10", "--set", "steps", "10000",
+    return [sys.executable, SWEEP, DECK, folder, "--var", "NT", "9,10", "--set", "steps", str(STEPS),
             "--set", "restartevery", "1000", "--set", "layerevery", "1000", "--set", "thermo", "5000",
             "--np", str(np), "--every", "5"]
 
@@ -83,8 +89,8 @@ def main():
             time.sleep(0.2)
         check(not in_folder(killed), "no run of the killed sweep goes on")
         step = max([lammps_run.restart_step(p) or 0 for p in glob.glob(os.path.join(run, "run.restart.*"))] + [0])
-        check(0 < step < 10000 and not os.path.exists(os.path.join(run, "done")),
-              f"killed in the middle of NT9 (its newest restart file: step {step} of 10000)")
+        check(0 < step < STEPS and not os.path.exists(os.path.join(run, "done")),
+              f"killed in the middle of NT9 (its newest restart file: step {step} of {STEPS})")
 
         status = subprocess.run([sys.executable, SWEEP, "--status", killed], stdout=subprocess.PIPE,
                                 text=True, timeout=60).stdout
@@ -98,8 +104,8 @@ def main():
         check(again.returncode == 0 and "finished, 0 failed" in again.stdout, "the sweep started again")
         check("NT9: resuming from run.restart." in again.stdout, "NT9 continues from a restart file")
         log9 = open(os.path.join(killed, "NT9", "log.lammps")).read()
-        check("resuming from run.restart." in log9 and f"at step {step} of 10000" in log9,
-              f"... from the newest one: its deck says 'at step {step} of 10000'")
+        check("resuming from run.restart." in log9 and f"at step {step} of {STEPS}" in log9,
+              f"... from the newest one: its deck says 'at step {step} of {STEPS}'")
         check(os.path.exists(os.path.join(killed, "NT9", "log.lammps.1")),
               "... and the log of the killed attempt is kept as log.lammps.1")
         for name in ("NT9", "NT10"):
