@@ -1,6 +1,6 @@
 # examples/shearcell/slurm.sh under a real, private one-node Slurm (tests/slurm/local_slurm.py):
 # label slurm.  Skips with the reason where Slurm cannot be started (not installed, not root).
-# About 3 min on a quiet 2-core machine (the chain's jobs and the uninterrupted reference run
+# About 4 min on a quiet 2-core machine (the chain's jobs and the uninterrupted reference run
 # side by side); the timeout is for a hang.
 add_test(NAME slurm_chain_outlives_time_limit
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/slurm/check_slurm_chain.py)

@@ -9,7 +9,11 @@ Checked as well: every job but the last ended at its time limit, the last comple
 started from a later step than the one before, and no job is left.  Exit 77 (a CTest skip)
 with the reason where Slurm cannot be started.
 
-  check_slurm_chain.py [--steps N] [--restartevery N] [--keep]
+  check_slurm_chain.py [--steps N | --seconds S] [--restartevery N] [--keep]
+
+The run must outlast a job: by default its length is chosen from a timed calibration run of
+the same cell, for about --seconds (180) of one core, so that a quiet machine (9000 steps a
+second here) and a loaded one (2500) both need 2 to 4 jobs.
 """
 import argparse
 import filecmp
@@ -37,6 +41,26 @@ def cell(args, run_dir):
         RUN_DIR=run_dir, NP="1")
 
 
+def outside_slurm(env):
+    env = dict(env, SLURM_SUBMIT_DIR=TOP)
+    for k in [k for k in env if k.startswith("SLURM_") and k != "SLURM_SUBMIT_DIR"]:
+        del env[k]
+    return env
+
+
+def calibrate(args, work):
+    """steps for about args.seconds of one core, from a timed run of the same cell (whole
+    chunks, at least 5 of them)"""
+    probe = argparse.Namespace(steps=40000, restartevery=args.restartevery)
+    t0 = time.time()
+    subprocess.run(["bash", SCRIPT], cwd=TOP, env=outside_slurm(cell(probe, os.path.join(work, "calibrate"))),
+                   stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, check=True, timeout=1800)
+    rate = probe.steps / (time.time() - t0)
+    chunks = max(5, round(rate * args.seconds / args.restartevery))
+    print(f"calibration: {rate:.0f} steps per second: {chunks} chunks of {args.restartevery}", flush=True)
+    return chunks * args.restartevery
+
+
 def chain_log(run_dir):
     with open(os.path.join(run_dir, "chain.txt")) as f:
         return [line.split() for line in f if line.strip()]
@@ -44,7 +68,8 @@ def chain_log(run_dir):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--steps", type=int, default=480000, help="run length (about 2 min of one core)")
+    ap.add_argument("--steps", type=int, help="run length (default: from --seconds)")
+    ap.add_argument("--seconds", type=float, default=180.0, help="run length in seconds of one core")
     ap.add_argument("--restartevery", type=int, default=20000)
     ap.add_argument("--keep", action="store_true", help="keep the folder of the run")
     args = ap.parse_args()
@@ -57,12 +82,11 @@ def main():
     os.makedirs(work)
     ref_dir, chain_dir = os.path.join(work, "reference"), os.path.join(work, "chain")
     os.makedirs(chain_dir)
+    if not args.steps:
+        args.steps = calibrate(args, work)
 
     # the reference: slurm.sh outside Slurm, one process from step 0 to the end
-    env = cell(args, ref_dir)
-    for k in [k for k in env if k.startswith("SLURM_")]:
-        del env[k]
-    env["SLURM_SUBMIT_DIR"] = TOP
+    env = outside_slurm(cell(args, ref_dir))
     ref_out = open(os.path.join(work, "reference.out"), "w")
     ref = subprocess.Popen(["bash", SCRIPT], cwd=TOP, env=env, stdout=ref_out, stderr=subprocess.STDOUT)
 
@@ -99,7 +123,7 @@ def main():
     states = [jobs[j].get("JobState") for j in ran]
     if len(ran) < 2:
         failures.append(f"only one job ran ({states}); if it completed, the run was too short to test "
-                        "the chain (make --steps larger)")
+                        "the chain (make --seconds larger)")
     if states[-1:] != ["COMPLETED"] or any(s != "TIMEOUT" for s in states[:-1]):
         failures.append(f"expected jobs ending at the time limit, then one completed: {states}")
     dropped = [j for j in order if jobs[j].get("JobState") == "CANCELLED"]
