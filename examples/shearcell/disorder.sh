@@ -7,7 +7,7 @@
 # parts: small (729 discs: NT 27), medium (2209: NT 47), large (5041: NT 71): lattice, jitter
 # 0.1, poly 0.1 and poured; ladder: jitter and poly 0.02 and 0.05 at 729 discs; fine: jitter and
 # poly 0.005 at 729 discs (gaps of 2r (s - 1) = 0.014 and 0.01, below the attraction range);
-# default small medium.
+# fine47: the same at 2209 discs; large5, large05: large at one velocity; default small medium.
 # The deck is copied to OUTDIR/in.shearcell on the first call and that copy is run by every
 # later call, so that edits of the deck in the checkout do not mix into one ensemble.
 # Every run first settles under the load for 50000 steps (settle), then shears.
@@ -41,6 +41,15 @@ for part in $parts; do
     small)  ensemble 27 5 150000 20; ensemble 27 0.5 400000 50 ;;
     medium) ensemble 47 5 150000 20; ensemble 47 0.5 600000 50 ;;
     large)  ensemble 71 5 150000 20; ensemble 71 0.5 600000 50 ;;
+    large5) ensemble 71 5 150000 20 ;;
+    large05) ensemble 71 0.5 600000 50 ;;
+    fine47) # the smallest disorder at 2209 discs: its period law
+      for vfr in 5 0.5; do
+        if [ $vfr = 5 ]; then steps=150000 every=20; else steps=600000 every=50; fi
+        fixed=("${common[@]}" --set NT 47 --set vfr $vfr --set steps $steps --set outevery $every)
+        "$sweep" "$deck" "$out/NT47_vfr$vfr/jitter" "${fixed[@]}" --var jitter 0.005 --var seed "$seeds"
+        "$sweep" "$deck" "$out/NT47_vfr$vfr/poly" "${fixed[@]}" --var poly 0.005 --var seed "$seeds"
+      done ;;
     ladder) # the amount of disorder, 729 discs
       for vfr in 5 0.5; do
         if [ $vfr = 5 ]; then steps=150000 every=20; else steps=400000 every=50; fi
@@ -55,6 +64,6 @@ for part in $parts; do
         "$sweep" "$deck" "$out/NT27_vfr$vfr/jitter" "${fixed[@]}" --var jitter 0.005 --var seed "$seeds"
         "$sweep" "$deck" "$out/NT27_vfr$vfr/poly" "${fixed[@]}" --var poly 0.005 --var seed "$seeds"
       done ;;
-    *) echo "disorder.sh: unknown part $part (small, medium, large, ladder, fine)" >&2; exit 1 ;;
+    *) echo "disorder.sh: unknown part $part (small, medium, large, large5, large05, ladder, fine, fine47)" >&2; exit 1 ;;
   esac
 done
