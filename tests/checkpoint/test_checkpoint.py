@@ -39,6 +39,15 @@ def check(ok, what):
         failures.append(what)
 
 
+def report():
+    """the exit status: 1 and the list when a check failed (test_sweep_kill.py shares it)"""
+    if failures:
+        print(f"{len(failures)} check(s) failed:\n  " + "\n  ".join(failures))
+        return 1
+    print("all checks passed")
+    return 0
+
+
 def run(deck, folder, variables, np, expect_ok=True):
     os.makedirs(folder, exist_ok=True)
     cmd = lammps_run.command(deck, variables, np, screen=False)
@@ -187,11 +196,7 @@ def main():
     args = ap.parse_args()
     with lammps_run.scratch("checkpoint-") as top:
         {"default": default, "resume": resume, "errors": errors}[args.what](args, top)
-    if failures:
-        print(f"{len(failures)} check(s) failed:\n  " + "\n  ".join(failures))
-        return 1
-    print("all checks passed")
-    return 0
+    return report()
 
 
 if __name__ == "__main__":

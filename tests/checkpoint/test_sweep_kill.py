@@ -22,13 +22,7 @@ import lammps_run  # noqa: E402
 
 SWEEP = os.path.join(TOP, "tools", "sweep")
 DECK = os.path.join(TOP, "examples", "shearcell", "in.shearcell")
-failures = []
-
-
-def check(ok, what):
-    print(("ok:   " if ok else "FAIL: ") + what, flush=True)
-    if not ok:
-        failures.append(what)
+from test_checkpoint import check, report  # noqa: E402
 
 
 # the kill must land in the middle of NT9: it comes as soon as the first restart file (step 1000)
@@ -116,11 +110,7 @@ def main():
                                                            os.path.join(killed, name, f), shallow=False)]
             check(not differ, f"{name}: byte for byte as in the uninterrupted sweep"
                   + (f" (differ: {' '.join(differ)})" if differ else ""))
-    if failures:
-        print(f"{len(failures)} check(s) failed:\n  " + "\n  ".join(failures))
-        return 1
-    print("all checks passed")
-    return 0
+    return report()
 
 
 if __name__ == "__main__":
