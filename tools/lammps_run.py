@@ -168,7 +168,10 @@ def restart_step(path):
 def newest_restart(paths):
     """(path, step) of the complete restart file with the highest timestep among paths, or None."""
     found = [(s, p) for p in paths for s in [restart_step(p)] if s is not None]
-    return (max(found)[1], max(found)[0]) if found else None
+    if not found:
+        return None
+    step, path = max(found)
+    return path, step
 
 
 # ---- thermo output --------------------------------------------------------------------------

@@ -36,6 +36,18 @@ ensemble() {  # NT vfr steps outevery
   "$sweep" "$deck" "$d/poured" "${fixed[@]}" --set packing poured --var seed "$seeds"
 }
 
+# one size, both velocities: jitter and poly at the given amounts (comma-separated) over the seeds
+amounts() {  # NT steps-at-v_fr-0.5 amounts
+  local nt=$1 steps05=$2 values=$3 vfr steps every kind
+  for vfr in 5 0.5; do
+    if [ $vfr = 5 ]; then steps=150000 every=20; else steps=$steps05 every=50; fi
+    local fixed=("${common[@]}" --set NT "$nt" --set vfr $vfr --set steps $steps --set outevery $every)
+    for kind in jitter poly; do
+      "$sweep" "$deck" "$out/NT${nt}_vfr$vfr/$kind" "${fixed[@]}" --var $kind "$values" --var seed "$seeds"
+    done
+  done
+}
+
 for part in $parts; do
   case $part in
     small)  ensemble 27 5 150000 20; ensemble 27 0.5 400000 50 ;;
@@ -43,27 +55,9 @@ for part in $parts; do
     large)  ensemble 71 5 150000 20; ensemble 71 0.5 600000 50 ;;
     large5) ensemble 71 5 150000 20 ;;
     large05) ensemble 71 0.5 600000 50 ;;
-    fine47) # the smallest disorder at 2209 discs: its period law
-      for vfr in 5 0.5; do
-        if [ $vfr = 5 ]; then steps=150000 every=20; else steps=600000 every=50; fi
-        fixed=("${common[@]}" --set NT 47 --set vfr $vfr --set steps $steps --set outevery $every)
-        "$sweep" "$deck" "$out/NT47_vfr$vfr/jitter" "${fixed[@]}" --var jitter 0.005 --var seed "$seeds"
-        "$sweep" "$deck" "$out/NT47_vfr$vfr/poly" "${fixed[@]}" --var poly 0.005 --var seed "$seeds"
-      done ;;
-    ladder) # the amount of disorder, 729 discs
-      for vfr in 5 0.5; do
-        if [ $vfr = 5 ]; then steps=150000 every=20; else steps=400000 every=50; fi
-        fixed=("${common[@]}" --set NT 27 --set vfr $vfr --set steps $steps --set outevery $every)
-        "$sweep" "$deck" "$out/NT27_vfr$vfr/jitter" "${fixed[@]}" --var jitter 0.02,0.05 --var seed "$seeds"
-        "$sweep" "$deck" "$out/NT27_vfr$vfr/poly" "${fixed[@]}" --var poly 0.02,0.05 --var seed "$seeds"
-      done ;;
-    fine) # the smallest disorder: the lattice's bonds are still within reach at the start
-      for vfr in 5 0.5; do
-        if [ $vfr = 5 ]; then steps=150000 every=20; else steps=400000 every=50; fi
-        fixed=("${common[@]}" --set NT 27 --set vfr $vfr --set steps $steps --set outevery $every)
-        "$sweep" "$deck" "$out/NT27_vfr$vfr/jitter" "${fixed[@]}" --var jitter 0.005 --var seed "$seeds"
-        "$sweep" "$deck" "$out/NT27_vfr$vfr/poly" "${fixed[@]}" --var poly 0.005 --var seed "$seeds"
-      done ;;
+    fine47) amounts 47 600000 0.005 ;;    # the smallest disorder at 2209 discs: its period law
+    ladder) amounts 27 400000 0.02,0.05 ;;    # the amount of disorder, 729 discs
+    fine) amounts 27 400000 0.005 ;;    # the smallest: the lattice's bonds still within reach
     *) echo "disorder.sh: unknown part $part (small, medium, large, large5, large05, ladder, fine, fine47)" >&2; exit 1 ;;
   esac
 done

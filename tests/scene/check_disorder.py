@@ -96,6 +96,19 @@ def deepest_overlap(a, box, dim):
     return worst
 
 
+def make_cells(work, specs, failures):
+    """Run the deck for each (name, variables, ranks) and read each dumped cell back:
+    {name: (atoms, box)}, or None when one could not be made."""
+    cells = {}
+    for name, variables, np_ in specs:
+        rc, _ = run(work, variables, np_, name=name)
+        check(failures, rc == 0, f"cell {name} ({np_} rank(s)) is made")
+        if rc:
+            return None
+        cells[name] = atoms(work, name)
+    return cells
+
+
 def check(failures, ok, message):
     print(("ok   " if ok else "FAIL ") + message)
     if not ok:
@@ -156,16 +169,13 @@ def jitter(args):
     amp = 0.1
     base = [("NT", 9), ("steps", 0), ("jitter", amp)]
     with lammps_run.scratch() as work:
-        cells = {}
-        for name, variables, np_ in [("a", base + [("seed", 11)], 1), ("a2", base + [("seed", 11)], 1),
-                                     ("b", base + [("seed", 12)], 1), ("a_np2", base + [("seed", 11)], 2),
-                                     # the same sites (spacing s = 1 + sqrt(2) 0.1) without the jitter
-                                     ("sites", [("NT", 9), ("steps", 0), ("poly", math.sqrt(2) * amp)], 1)]:
-            rc, _ = run(work, variables, np_, name=name)
-            check(failures, rc == 0, f"cell {name} ({np_} rank(s)) is made")
-            if rc:
-                return finish(failures)
-            cells[name] = atoms(work, name)
+        cells = make_cells(work, [("a", base + [("seed", 11)], 1), ("a2", base + [("seed", 11)], 1),
+                                  ("b", base + [("seed", 12)], 1), ("a_np2", base + [("seed", 11)], 2),
+                                  # the same sites (spacing s = 1 + sqrt(2) 0.1) without the jitter
+                                  ("sites", [("NT", 9), ("steps", 0), ("poly", math.sqrt(2) * amp)], 1)],
+                           failures)
+        if cells is None:
+            return finish(failures)
     a, box = cells["a"]
     check(failures, np.array_equal(by_position(a), by_position(cells["a2"][0])),
           "the same seed gives the same cell, bit for bit")
@@ -197,13 +207,9 @@ def poly(args):
     P, dim = 0.2, args.dim
     base = [("NT", 9 if dim == 2 else 5), ("steps", 0), ("poly", P), ("dim", dim), ("NZ", 3)]
     with lammps_run.scratch() as work:
-        cells = {}
-        for name, np_ in [("p", 1), ("p_np2", 2)]:
-            rc, _ = run(work, base, np_, name=name)
-            check(failures, rc == 0, f"the polydisperse cell is made on {np_} rank(s)")
-            if rc:
-                return finish(failures)
-            cells[name] = atoms(work, name)
+        cells = make_cells(work, [("p", base, 1), ("p_np2", base, 2)], failures)
+        if cells is None:
+            return finish(failures)
     a, box = cells["p"]
     mob = a["type"] != 2
     r, m = a["radius"][mob], a["mass"][mob]
