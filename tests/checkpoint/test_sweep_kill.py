@@ -26,8 +26,9 @@ from test_checkpoint import check, report  # noqa: E402
 
 
 # the kill must land in the middle of NT9: it comes as soon as the first restart file (step 1000)
-# is complete, and 60 chunks leave a loaded machine time to deliver it (10 chunks, 0.2 s of run,
-# were over before the kill once)
+# is complete, and 60 chunks leave a loaded machine time to deliver it.  A run that ends at step
+# STEPS after its sweep was killed is a rank that outlived mpirun (as Open MPI's ranks did before
+# tools/lmp gave them a parent-death signal)
 STEPS = 60000
 
 
