@@ -7,7 +7,10 @@
 # parts: small (729 discs: NT 27), medium (2209: NT 47), large (5041: NT 71): lattice, jitter
 # 0.1, poly 0.1 and poured; ladder: jitter and poly 0.02 and 0.05 at 729 discs; fine: jitter and
 # poly 0.005 at 729 discs (gaps of 2r (s - 1) = 0.014 and 0.01, below the attraction range);
-# fine47: the same at 2209 discs; large5, large05: large at one velocity; default small medium.
+# fine47: the same at 2209 discs; large5, large05: large at one velocity; friction: the friction
+# law (figure 6) of jitter 0.1, poly 0.1 and poured at 729 discs, v_fr = 5, p = 1e3 .. 1e6;
+# wallfreeze: jitter 0.1, poly 0.1 and poured with wallfreeze 2.5 (the settled bottom row frozen
+# into the wall) at 729 and 2209 discs, v_fr = 5; wallfreeze71: the same at 5041; default small medium.
 # The deck is copied to OUTDIR/in.shearcell on the first call and that copy is run by every
 # later call, so that edits of the deck in the checkout do not mix into one ensemble.
 # Every run first settles under the load for 50000 steps (settle), then shears.
@@ -48,6 +51,24 @@ amounts() {  # NT steps-at-v_fr-0.5 amounts
   done
 }
 
+# the friction law: mean shear against p, each kind over the seeds
+friction() {  # vfr steps outevery
+  local fixed=(--set settle 50000 --set NT 27 --set vfr "$1" --set steps "$2" --set outevery "$3")
+  local d=$out/friction_vfr$1 pressures=1e3,1e4,1e5,3e5,1e6
+  "$sweep" "$deck" "$d/jitter" "${fixed[@]}" --set jitter 0.1 --var p $pressures --var seed "$seeds"
+  "$sweep" "$deck" "$d/poly" "${fixed[@]}" --set poly 0.1 --var p $pressures --var seed "$seeds"
+  "$sweep" "$deck" "$d/poured" "${fixed[@]}" --set packing poured --var p $pressures --var seed "$seeds"
+}
+
+# wallfreeze 2.5: does the cell still slide on its bottom?  One size, v_fr = 5
+frozen_wall() {  # NT
+  local fixed=("${common[@]}" --set NT "$1" --set vfr 5 --set steps 150000 --set outevery 20 --set wallfreeze 2.5)
+  local d=$out/wallfreeze/NT$1
+  "$sweep" "$deck" "$d/jitter" "${fixed[@]}" --set jitter 0.1 --var seed "$seeds"
+  "$sweep" "$deck" "$d/poly" "${fixed[@]}" --set poly 0.1 --var seed "$seeds"
+  "$sweep" "$deck" "$d/poured" "${fixed[@]}" --set packing poured --var seed "$seeds"
+}
+
 for part in $parts; do
   case $part in
     small)  ensemble 27 5 150000 20; ensemble 27 0.5 400000 50 ;;
@@ -58,6 +79,9 @@ for part in $parts; do
     fine47) amounts 47 600000 0.005 ;;    # the smallest disorder at 2209 discs: its period law
     ladder) amounts 27 400000 0.02,0.05 ;;    # the amount of disorder, 729 discs
     fine) amounts 27 400000 0.005 ;;    # the smallest: the lattice's bonds still within reach
-    *) echo "disorder.sh: unknown part $part (small, medium, large, large5, large05, ladder, fine, fine47)" >&2; exit 1 ;;
+    friction) friction 5 150000 20 ;;
+    wallfreeze) frozen_wall 27; frozen_wall 47 ;;
+    wallfreeze71) frozen_wall 71 ;;
+    *) echo "disorder.sh: unknown part $part (small, medium, large, large5, large05, ladder, fine, fine47, friction, wallfreeze, wallfreeze71)" >&2; exit 1 ;;
   esac
 done

@@ -16,6 +16,10 @@ settle), checked on small cells.
       overlap deeper than overlap/warn (0.25 of R_i + R_j) after settling, no overlap warning
   check_disorder.py poured-resume   a poured cell sheared in two chunks (restartevery) and resumed
       from the restart file of the first: no second pour, wall.dat as in the uninterrupted run
+  check_disorder.py wallfreeze   a settled jittered cell with wallfreeze D: the wall gains
+      exactly the mobile discs centred below D r, where they settled, and they stay there under
+      shear; the same on 2 ranks (counts); a D that reaches the top layer, or D < 0, is an error;
+      resumed from a restart file it continues as uninterrupted (no second freeze)
 
 GRANCOH_SHEARCELL_DECK runs another copy of the deck instead (a mutant).  The cells are written
 after the deck (steps 0, or a few steps) with write_dump by a wrapper deck
@@ -123,7 +127,7 @@ def read(path):
 def defaults(args):
     failures = []
     base = [("NT", 9), ("steps", 3000), ("thermo", 500), ("outevery", 50), ("layerevery", 500)]
-    explicit = base + [("jitter", 0), ("poly", 0), ("packing", "lattice"), ("settle", 0)]
+    explicit = base + [("jitter", 0), ("poly", 0), ("packing", "lattice"), ("settle", 0), ("wallfreeze", 0)]
     outputs = {}
     with lammps_run.scratch() as work:
         decks = [("default", DECK, base), ("explicit", DECK, explicit)]
@@ -266,16 +270,57 @@ def poured(args):
     return finish(failures)
 
 
-def poured_resume(args):
+def wallfreeze(args):
     failures = []
-    variables = [("NT", 9), ("steps", 2000), ("thermo", 500), ("outevery", 50), ("restartevery", 1000),
-                 ("packing", "poured"), ("poly", 0.1)]
+    NT, D = 9, 2.5
+    base = [("NT", NT), ("jitter", 0.1), ("seed", 11), ("settle", 3000), ("thermo", 1000)]
+    with lammps_run.scratch() as work:
+        cells = make_cells(work, [("settled", base + [("steps", 0)], 1),
+                                  ("frozen", base + [("steps", 0), ("wallfreeze", D)], 1),
+                                  ("sheared", base + [("steps", 2000), ("vfr", 5), ("wallfreeze", D)], 1),
+                                  ("frozen_np2", base + [("steps", 0), ("wallfreeze", D)], 2)], failures)
+        if cells is None:
+            return finish(failures)
+        errors = {}
+        for value in (30, -1):
+            errors[value] = run(work, base + [("steps", 0), ("wallfreeze", value)], name=f"bad{value}")
+    settled, frozen, sheared = cells["settled"][0], cells["frozen"][0], cells["sheared"][0]
+    below = (settled["type"] != 2) & (settled["y"] < D)
+    check(failures, below.sum() == NT, f"{below.sum()} mobile discs centred below {D} r after settling (one row, {NT})")
+    wall = frozen["type"] == 2
+    check(failures, np.array_equal(wall, (settled["type"] == 2) | below),
+          f"the wall is the wall row and exactly those discs ({wall.sum()} wall discs)")
+    check(failures, np.array_equal(frozen["x"][below], settled["x"][below]) and
+          np.array_equal(frozen["y"][below], settled["y"][below]), "frozen where they settled, bit for bit")
+    check(failures, np.array_equal(sheared["type"] == 2, wall) and
+          np.array_equal(sheared["x"][wall], frozen["x"][wall]) and np.array_equal(sheared["y"][wall], frozen["y"][wall]),
+          "under shear the wall, frozen discs included, does not move")
+    top = sheared["type"] == 3
+    check(failures, np.abs(sheared["x"][top] - frozen["x"][top]).min() > 0.5 * 5 * 2000 * 1e-4,
+          "the top layer moves")
+    check(failures, (cells["frozen_np2"][0]["type"] == 2).sum() == 2 * NT, "on 2 ranks: the same count of wall discs")
+    rc, out = errors[30]
+    check(failures, rc != 0 and "wallfreeze = 30: reaches" in out, "wallfreeze 30 reaches the top layer: an error")
+    rc, out = errors[-1]
+    check(failures, rc != 0 and "wallfreeze = -1: must be >= 0" in out, "wallfreeze -1: an error")
+    return finish(failures)
+
+
+def poured_resume(args):
+    """A cell sheared in two chunks and resumed from the restart file of the first, as the
+    uninterrupted run: poured by default, --what wallfreeze for a jittered cell with wallfreeze."""
+    failures = []
+    variables = [("NT", 9), ("steps", 2000), ("thermo", 500), ("outevery", 50), ("restartevery", 1000)]
+    if args.what == "wallfreeze-resume":
+        variables += [("jitter", 0.1), ("settle", 2000), ("wallfreeze", 2.5)]
+    else:
+        variables += [("packing", "poured"), ("poly", 0.1)]
     with lammps_run.scratch() as work:
         full, resumed = os.path.join(work, "full"), os.path.join(work, "resumed")
         os.makedirs(full)
         os.makedirs(resumed)
         rc, _ = run(full, variables, name="cell", wrap=False)
-        check(failures, rc == 0, "the poured cell runs in two chunks with restart files")
+        check(failures, rc == 0, "the cell runs in two chunks with restart files")
         if rc:
             return finish(failures)
         for name in ("cell.wall.dat", "cell.restart.1"):
@@ -285,7 +330,8 @@ def poured_resume(args):
         check(failures, rc == 0, "it resumes from the restart file of step 1000")
         if rc:
             return finish(failures)
-        check(failures, "in.shearcell: poured" not in out, "the resumed run does not pour again")
+        check(failures, "in.shearcell: poured" not in out and "in.shearcell: wallfreeze" not in out
+              and "in.shearcell: settled" not in out, "the resumed run does not pour, settle or freeze again")
         check(failures, read(os.path.join(full, "cell.wall.dat")) == read(os.path.join(resumed, "cell.wall.dat")),
               "wall.dat of the resumed run is the uninterrupted run's, byte for byte")
     return finish(failures)
@@ -293,14 +339,16 @@ def poured_resume(args):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("what", choices=("defaults", "jitter", "poly", "poured", "poured-resume"))
+    ap.add_argument("what", choices=("defaults", "jitter", "poly", "poured", "poured-resume", "wallfreeze",
+                                     "wallfreeze-resume"))
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--dim", type=int, default=2)
     ap.add_argument("--poly", type=float, default=0.0)
     ap.add_argument("--old-commit")
     args = ap.parse_args()
     return {"defaults": defaults, "jitter": jitter, "poly": poly, "poured": poured,
-            "poured-resume": poured_resume}[args.what](args)
+            "poured-resume": poured_resume, "wallfreeze": wallfreeze,
+            "wallfreeze-resume": poured_resume}[args.what](args)
 
 
 if __name__ == "__main__":
