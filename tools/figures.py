@@ -5,8 +5,9 @@
         wall shear stress, normal stress and mean slab velocity against time (figures 3, 4)
   tools/figures.py layers LAYERS.dat -o fig5.png [--t0 T --t1 T] [--every K]
         horizontal velocity of each row against time, stacked by row (figure 5)
-  tools/figures.py friction TABLE.csv -o fig6.png
-        mean shear stress against pressure per v_fr, with the fit a + b p (figure 6);
+  tools/figures.py friction TABLE.csv [...] -o fig6.png [--by packing --by jitter ...]
+        mean shear stress against pressure per v_fr, with the fit a + b p (figure 6), or with
+        --by one series and one fit per value of those columns (weighted by the errors);
         rows with cell_ok = 0 (the slab left the wall) are drawn grey and not fitted; from a
         tools/stickslip.py --ensemble CSV, error bars (the standard error over seeds) where
         a row averages several seeds
@@ -96,31 +97,45 @@ def layers(args):
 
 
 def friction(args):
-    rows = list(csv.DictReader(open(args.table)))
+    rows = []
+    for table in args.tables:
+        rows += [r for r in csv.DictReader(open(table)) if all(r.get(c) in v.split(",") for c, v in args.where)]
     bad = [r for r in rows if r.get("cell_ok") == "0" or r[args.y] in ("", "nan")]
     rows = [r for r in rows if r not in bad]
     fig, ax = plt.subplots(figsize=(6.5, 5))
     if bad:    # runs where the slab left the wall: shown, not fitted
         ax.plot([float(r["p"]) for r in bad], [max(float(r["mean_all"]), 1.0) for r in bad], "x",
                 color="0.5", label="slab left the wall (not fitted)")
-    allp = np.array([float(r["p"]) for r in rows])
-    for vfr, marker in zip(sorted({r["vfr"] for r in rows}, key=float), "o*sd"):
-        sel = [r for r in rows if r["vfr"] == vfr]
+    # without --by: one series per v_fr and one fit through all; with --by: a fit per series
+    # (weighted by the standard errors of an --ensemble CSV)
+    label_of = (lambda r: series_label(r, args.by)) if args.by else (lambda r: f"v_fr = {r['vfr']}")
+    labels = sorted({label_of(r) for r in rows}, key=lambda s: (s != "lattice", s))
+    for label, marker in zip(labels, "o*sd^v<>"):
+        sel = sorted([r for r in rows if label_of(r) == label], key=lambda r: float(r["p"]))
         p = np.array([float(r["p"]) for r in sel])
         tau = np.array([float(r[args.y]) for r in sel])
         err = error_bars(sel, args.y)
-        ax.errorbar(p, tau, yerr=err, fmt=marker, ms=8, capsize=3,
-                    mfc="none" if marker == "o" else None, label=f"v_fr = {vfr}")
-    p_all = np.array([float(r["p"]) for r in rows])
-    tau_all = np.array([float(r[args.y]) for r in rows])
-    fit = stickslip.fit_friction(p_all, tau_all)
-    grid = np.logspace(np.log10(allp.min()), np.log10(allp.max()), 100)
-    ax.plot(grid, fit["a"] + fit["b"] * grid, "k-", lw=1,
-            label=f"fit {fit['a']:.3g} + {fit['b']:.3g} p")
+        text = label
+        if args.by:
+            fit = stickslip.fit_friction(p, tau, err)
+            text = f"{label}: {fit['a']:.3g} (+- {fit['a_se']:.1g}) + {fit['b']:.3f} (+- {fit['b_se']:.1g}) p"
+        line = ax.errorbar(p, tau, yerr=err, fmt=marker, ms=8, capsize=3,
+                           mfc="none" if marker == "o" else None, label=text)
+        if args.by and np.isfinite(fit["b"]):
+            grid = np.logspace(np.log10(p.min()), np.log10(p.max()), 100)
+            ax.plot(grid, fit["a"] + fit["b"] * grid, "-", lw=0.8, color=line[0].get_color())
+    if not args.by:
+        allp = np.array([float(r["p"]) for r in rows])
+        fit = stickslip.fit_friction(allp, np.array([float(r[args.y]) for r in rows]))
+        grid = np.logspace(np.log10(allp.min()), np.log10(allp.max()), 100)
+        ax.plot(grid, fit["a"] + fit["b"] * grid, "k-", lw=1,
+                label=f"fit {fit['a']:.3g} + {fit['b']:.3g} p")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("pressure p on the top row")
     ax.set_ylabel("mean wall shear stress over whole cycles")
+    if args.title:
+        ax.set_title(args.title, fontsize=10)
     ax.legend(fontsize=8)
     ax.grid(True, which="both", lw=0.3)
     fig.tight_layout()
@@ -214,8 +229,12 @@ def main():
     a.add_argument("--scale", type=float, help="velocity per row spacing in the plot")
     a.add_argument("-o", "--output", required=True)
     a = sub.add_parser("friction")
-    a.add_argument("table")
+    a.add_argument("tables", nargs="+")
     a.add_argument("--y", default="mean")
+    a.add_argument("--by", action="append", default=[], help="columns that tell the series apart (a fit each)")
+    a.add_argument("--where", nargs=2, action="append", default=[], metavar=("COL", "VALUES"),
+                   help="keep rows whose COL is one of the comma-separated VALUES")
+    a.add_argument("--title")
     a.add_argument("-o", "--output", required=True)
     a = sub.add_parser("ensemble")
     a.add_argument("tables", nargs="+")

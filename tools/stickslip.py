@@ -123,13 +123,39 @@ def summary(t, s, drop=0.3, tmin=0.0, normal=None, smooth=0.1):
     return out
 
 
-def fit_friction(p, tau):
-    """Least-squares tau = a + b p; returns a, b and the pressure a/b where they are equal."""
+def fit_friction(p, tau, se=None):
+    """Least-squares tau = a + b p: a, b, their standard errors a_se, b_se, and the pressure
+    a/b where the two terms are equal.  With se (standard errors of tau, all finite and > 0:
+    ensemble means) the fit is weighted by them, and chi2 says how well the line fits (about
+    points - 2 if it does); otherwise unweighted, with the errors from the scatter (NaN with
+    two points)."""
     p, tau = np.asarray(p, float), np.asarray(tau, float)
     ok = np.isfinite(p) & np.isfinite(tau)
-    b, a = np.polyfit(p[ok], tau[ok], 1)
-    return {"a": float(a), "b": float(b), "p_cross": float(a / b) if b else float("inf"),
-            "points": int(ok.sum())}
+    n = int(ok.sum())
+    A = np.column_stack([np.ones(n), p[ok]])
+    sig = None
+    if se is not None:
+        s = np.asarray(se, float)[ok]
+        if np.all(np.isfinite(s)) and np.all(s > 0):
+            sig = s
+    nan = float("nan")
+    if n < 2 or np.linalg.matrix_rank(A) < 2:    # one pressure: no line
+        return {"a": nan, "b": nan, "a_se": nan, "b_se": nan, "p_cross": nan, "points": n,
+                "weighted": False, "chi2": nan}
+    if sig is not None:
+        W = np.diag(1.0 / sig ** 2)
+        cov = np.linalg.inv(A.T @ W @ A)
+        beta = cov @ A.T @ W @ tau[ok]
+        chi2 = float((((tau[ok] - A @ beta) / sig) ** 2).sum())
+    else:
+        beta = np.linalg.lstsq(A, tau[ok], rcond=None)[0]
+        chi2 = nan
+        cov = np.linalg.inv(A.T @ A) * float(((tau[ok] - A @ beta) ** 2).sum()) / (n - 2) \
+            if n > 2 else np.full((2, 2), nan)
+    a, b = float(beta[0]), float(beta[1])
+    return {"a": a, "b": b, "a_se": float(math.sqrt(cov[0, 0])), "b_se": float(math.sqrt(cov[1, 1])),
+            "p_cross": a / b if b else float("inf"), "points": n, "weighted": sig is not None,
+            "chi2": chi2}
 
 
 def run_table(folders, drop, tmin, smooth=0.1):
@@ -326,10 +352,12 @@ def main():
     if args.fit:
         rows = [r for r in csv.DictReader(open(args.fit))
                 if all(r.get(c) == v for c, v in args.where)]
-        res = fit_friction([float(r[args.x]) for r in rows], [float(r[args.y]) for r in rows])
+        se = [float(r[args.y + "_se"]) for r in rows] if rows and args.y + "_se" in rows[0] else None
+        res = fit_friction([float(r[args.x]) for r in rows], [float(r[args.y]) for r in rows], se)
         print(json.dumps(res) if args.json else
-              f"{args.y} = a + b {args.x}: a = {res['a']:.4g}, b = {res['b']:.4g}, "
-              f"equal at {args.x} = {res['p_cross']:.4g} ({res['points']} points)")
+              f"{args.y} = a + b {args.x}: a = {res['a']:.4g} +- {res['a_se']:.2g}, b = {res['b']:.4g} "
+              f"+- {res['b_se']:.2g}, equal at {args.x} = {res['p_cross']:.4g} ({res['points']} points, "
+              + (f"weighted by {args.y}_se, chi2 {res['chi2']:.3g})" if res["weighted"] else "unweighted)"))
         return 0
     if args.power:
         rows = [r for r in csv.DictReader(open(args.power))

@@ -90,6 +90,27 @@ class Fit(unittest.TestCase):
         self.assertAlmostEqual(res["b"], 0.3, places=6)
         self.assertAlmostEqual(res["p_cross"] / (7e4 / 0.3), 1.0, places=6)
 
+    def test_errors_from_scatter_and_from_weights(self):
+        # a line through noise of known size: the unweighted errors follow from the scatter,
+        # the weighted ones from the given se, and both match the textbook formulas
+        rng = np.random.default_rng(3)
+        p = np.repeat([1e3, 1e4, 1e5, 3e5, 1e6], 40)
+        sig = 1e3 + 0.01 * p
+        tau = 7e4 + 0.3 * p + rng.normal(0, 1, len(p)) * sig
+        res = stickslip.fit_friction(p, tau)
+        resid = tau - res["a"] - res["b"] * p
+        s2 = (resid ** 2).sum() / (len(p) - 2)
+        sxx = ((p - p.mean()) ** 2).sum()
+        self.assertAlmostEqual(res["b_se"] / np.sqrt(s2 / sxx), 1.0, places=9)
+        self.assertAlmostEqual(res["a_se"] / np.sqrt(s2 * (1 / len(p) + p.mean() ** 2 / sxx)), 1.0, places=9)
+        self.assertFalse(res["weighted"])
+        w = stickslip.fit_friction(p, tau, sig)
+        self.assertTrue(w["weighted"])
+        self.assertLess(abs(w["b"] - 0.3), 3 * w["b_se"])
+        self.assertLess(abs(w["a"] - 7e4), 3 * w["a_se"])
+        self.assertLess(abs(w["chi2"] / (len(p) - 2) - 1), 0.3)
+        self.assertLess(w["a_se"], res["a_se"])    # the weights trust the small-p points
+
     def test_nan_rows_are_skipped(self):
         res = stickslip.fit_friction([1, 2, 3, 4], [1, 3, float("nan"), 7])
         self.assertEqual(res["points"], 3)
@@ -223,7 +244,8 @@ class EnsembleFigures(unittest.TestCase):
                 for n, jit, per in ((729, "", 8.0), (2209, "", 9.7), (729, "0.1", 6.0), (2209, "0.1", 11.0)):
                     w.writerow({"N": n, "jitter": jit, "vfr": "0.5", "p": "1e4", "period": per,
                                 "period_se": 0.3 if jit else "nan", "mean": 4e4, "mean_se": 2e3, "mean_all": 4e4})
-            for what in (["ensemble", table, "--by", "jitter", "--reference", "1"], ["friction", table]):
+            for what in (["ensemble", table, "--by", "jitter", "--reference", "1"], ["friction", table],
+                         ["friction", table, "--by", "jitter"]):
                 png = os.path.join(top, what[0] + ".png")
                 out = subprocess.run([sys.executable, os.path.join(TOOLS, "figures.py")] + what + ["-o", png],
                                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
