@@ -100,12 +100,15 @@ def friction(args):
     rows = []
     for table in args.tables:
         rows += [r for r in csv.DictReader(open(table)) if all(r.get(c) in v.split(",") for c, v in args.where)]
-    bad = [r for r in rows if r.get("cell_ok") == "0" or r[args.y] in ("", "nan")]
-    rows = [r for r in rows if r not in bad]
+    # runs where the slab left the wall or the style warned of a deep overlap: shown, not fitted
+    warned = [r for r in rows if r.get("overlap_warned", "0") not in ("0", "")]
+    bad = [r for r in rows if r not in warned and (r.get("cell_ok") == "0" or r[args.y] in ("", "nan"))]
+    rows = [r for r in rows if r not in bad and r not in warned]
     fig, ax = plt.subplots(figsize=(6.5, 5))
-    if bad:    # runs where the slab left the wall: shown, not fitted
-        ax.plot([float(r["p"]) for r in bad], [max(float(r["mean_all"]), 1.0) for r in bad], "x",
-                color="0.5", label="slab left the wall (not fitted)")
+    for drop, marker, text in ((bad, "x", "slab left the wall"), (warned, "+", "overlap warning")):
+        if drop:
+            ax.plot([float(r["p"]) for r in drop], [max(float(r["mean_all"]), 1.0) for r in drop], marker,
+                    color="0.5", label=f"{text} (not fitted)")
     # without --by: one series per v_fr and one fit through all; with --by: a fit per series
     # (weighted by the standard errors of an --ensemble CSV)
     label_of = (lambda r: series_label(r, args.by)) if args.by else (lambda r: f"v_fr = {r['vfr']}")

@@ -191,6 +191,13 @@ def run_table(folders, drop, tmin, smooth=0.1):
                 pn = float(params["p"])
                 ok = ok and abs(row["normal_mean"] - pn) <= 0.2 * pn
             row["cell_ok"] = int(ok)
+            # the style warned of an overlap beyond overlap/warn: the load was more than the
+            # springs carry (or dt too large), the run's numbers are not the model's
+            try:
+                with open(os.path.join(sub, "log.lammps"), errors="replace") as f:
+                    row["overlap_warned"] = int("exceeds overlap/warn" in f.read())
+            except OSError:
+                row["overlap_warned"] = 0
             wallclock = open(os.path.join(sub, "done")).read().split()[0]
             row["wallclock_s"] = float(wallclock)
             rows.append(row)
@@ -217,6 +224,7 @@ def ensemble(rows, keys=ENSEMBLE_KEYS, seed="seed"):
     """Group run_table() rows (or any dicts with the key _params, the names of the run's
     parameters) that differ only in `seed`; one row per group with its parameters, `seeds`
     (the seeds, ;-separated), `runs`, `cells_ok` (how many of them kept their slab on the wall),
+    `overlap_warned` (how many had the style's overlap warning),
     N (NT^2, times NZ in 3D, where NT is a parameter) and for each quantity Q of keys:
     Q (mean over the seeds), Q_se, Q_n (finite values), Q_values (per seed, ;-separated)."""
     groups = {}
@@ -234,6 +242,7 @@ def ensemble(rows, keys=ENSEMBLE_KEYS, seed="seed"):
         g["runs"] = len(members)
         g["seeds"] = ";".join(str(r.get(seed, "")) for r in members)
         g["cells_ok"] = sum(int(r.get("cell_ok", 1)) for r in members)
+        g["overlap_warned"] = sum(int(r.get("overlap_warned", 0)) for r in members)
         for k in keys:
             vals = [float(r.get(k, "nan")) for r in members]
             g[k], g[k + "_se"], g[k + "_n"] = mean_se(vals)
@@ -380,10 +389,11 @@ def main():
         if args.ensemble:
             rows = ensemble(rows)
             for g in rows:    # per-seed values and the means on stderr, the CSV on stdout or -o
-                label = " ".join(f"{k} {g[k]}" for k in g if k in g and k not in ("runs", "seeds", "cells_ok")
+                label = " ".join(f"{k} {g[k]}" for k in g if k in g and k not in ("runs", "seeds", "cells_ok", "overlap_warned")
                                  and not any(k == q or k.startswith(q + "_") for q in ENSEMBLE_KEYS)
                                  and k != "N")
-                print(f"{label or 'files'}: seeds {g['seeds']} ({g['cells_ok']} of {g['runs']} cells on the wall)",
+                print(f"{label or 'files'}: seeds {g['seeds']} ({g['cells_ok']} of {g['runs']} cells on the wall"
+                      + (f", {g['overlap_warned']} with overlap warnings" if g["overlap_warned"] else "") + ")",
                       file=sys.stderr)
                 for q in ("first", "critical", "period", "drop", "mean"):
                     print(f"  {q:>8}: {g[q]:.4g} +- {g[q + '_se']:.2g} (n = {g[q + '_n']}; per seed "

@@ -8,7 +8,7 @@
 # 0.1, poly 0.1 and poured; ladder: jitter and poly 0.02 and 0.05 at 729 discs; fine: jitter and
 # poly 0.005 at 729 discs (gaps of 2r (s - 1) = 0.014 and 0.01, below the attraction range);
 # fine47: the same at 2209 discs; large5, large05: large at one velocity; friction: the friction
-# law (figure 6) of jitter 0.1, poly 0.1 and poured at 729 discs, v_fr = 5, p = 1e3 .. 1e6;
+# law (figure 6) of jitter 0.1, poly 0.1 and poured at 729 discs, v_fr = 5, p = 1e3 .. 3e5;
 # wallfreeze: jitter 0.1, poly 0.1 and poured with wallfreeze 2.5 (the settled bottom row frozen
 # into the wall) at 729 and 2209 discs, v_fr = 5; wallfreeze71: the same at 5041; default small medium.
 # The deck is copied to OUTDIR/in.shearcell on the first call and that copy is run by every
@@ -54,7 +54,7 @@ amounts() {  # NT steps-at-v_fr-0.5 amounts
 # the friction law: mean shear against p, each kind over the seeds
 friction() {  # vfr steps outevery
   local fixed=(--set settle 50000 --set NT 27 --set vfr "$1" --set steps "$2" --set outevery "$3")
-  local d=$out/friction_vfr$1 pressures=1e3,1e4,1e5,3e5,1e6
+  local d=$out/friction_vfr$1 pressures=1e3,1e4,3e4,1e5,3e5    # 1e6 crushes the loose cells (overlap 0.5)
   "$sweep" "$deck" "$d/jitter" "${fixed[@]}" --set jitter 0.1 --var p $pressures --var seed "$seeds"
   "$sweep" "$deck" "$d/poly" "${fixed[@]}" --set poly 0.1 --var p $pressures --var seed "$seeds"
   "$sweep" "$deck" "$d/poured" "${fixed[@]}" --set packing poured --var p $pressures --var seed "$seeds"

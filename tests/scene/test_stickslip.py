@@ -137,7 +137,10 @@ class SweepTable(unittest.TestCase):
             self.make_run(top, "thrown", "10", 300.0, 10.0)     # the slab flew off
             self.make_run(top, "unloaded", "1e3", 46.7, 50.0)   # the wall does not carry p
             os.makedirs(os.path.join(top, "unfinished"))        # no done marker: skipped
+            open(os.path.join(top, "unloaded", "log.lammps"), "w").write(
+                "WARNING: Pair gran/hooke/cohesive: overlap 0.5 of atoms 5 and 4 exceeds overlap/warn 0.25\n")
             rows = {r["run"].split("/")[-1]: r for r in stickslip.run_table([top], 0.3, 0.0)}
+        self.assertEqual([rows[n]["overlap_warned"] for n in ("p1e4", "thrown", "unloaded")], [0, 0, 1])
         self.assertEqual(sorted(rows), ["p1e4", "thrown", "unloaded"])
         self.assertEqual([rows[n]["cell_ok"] for n in ("p1e4", "thrown", "unloaded")], [1, 0, 0])
         self.assertAlmostEqual(rows["p1e4"]["period"], 3.0, delta=0.05)
