@@ -10,7 +10,8 @@
 # fine47: the same at 2209 discs; large5, large05: large at one velocity; friction: the friction
 # law (figure 6) of jitter 0.1, poly 0.1 and poured at 729 discs, v_fr = 5, p = 1e3 .. 3e5;
 # wallfreeze: jitter 0.1, poly 0.1 and poured with wallfreeze 2.5 (the settled bottom row frozen
-# into the wall) at 729 and 2209 discs, v_fr = 5; wallfreeze71: the same at 5041; default small medium.
+# into the wall) at 729 and 2209 discs, v_fr = 5; wallfreeze71: the same at 5041; xl5: 10201
+# discs (NT 101) at v_fr = 5, each run on 2 MPI ranks; default small medium.
 # The deck is copied to OUTDIR/in.shearcell on the first call and that copy is run by every
 # later call, so that edits of the deck in the checkout do not mix into one ensemble.
 # Every run first settles under the load for 50000 steps (settle), then shears.
@@ -30,9 +31,9 @@ common=(--set p 1e4 --set settle 50000)
 
 # one size and velocity: the lattice once (it has no randomness: every seed gives the same cell),
 # then jitter, poly and poured over the seeds
-ensemble() {  # NT vfr steps outevery
+ensemble() {  # NT vfr steps outevery [MPI ranks per run]
   local nt=$1 vfr=$2 steps=$3 every=$4 d=$out/NT$1_vfr$2
-  local fixed=("${common[@]}" --set NT "$nt" --set vfr "$vfr" --set steps "$steps" --set outevery "$every")
+  local fixed=("${common[@]}" --set NT "$nt" --set vfr "$vfr" --set steps "$steps" --set outevery "$every" --np "${5:-1}")
   "$sweep" "$deck" "$d/lattice" "${fixed[@]}" --var seed 1
   "$sweep" "$deck" "$d/jitter" "${fixed[@]}" --var jitter 0.1 --var seed "$seeds"
   "$sweep" "$deck" "$d/poly" "${fixed[@]}" --var poly 0.1 --var seed "$seeds"
@@ -76,12 +77,13 @@ for part in $parts; do
     large)  ensemble 71 5 150000 20; ensemble 71 0.5 600000 50 ;;
     large5) ensemble 71 5 150000 20 ;;
     large05) ensemble 71 0.5 600000 50 ;;
+    xl5) ensemble 101 5 150000 20 2 ;;    # 10201 discs on 2 MPI ranks
     fine47) amounts 47 600000 0.005 ;;    # the smallest disorder at 2209 discs: its period law
     ladder) amounts 27 400000 0.02,0.05 ;;    # the amount of disorder, 729 discs
     fine) amounts 27 400000 0.005 ;;    # the smallest: the lattice's bonds still within reach
     friction) friction 5 150000 20 ;;
     wallfreeze) frozen_wall 27; frozen_wall 47 ;;
     wallfreeze71) frozen_wall 71 ;;
-    *) echo "disorder.sh: unknown part $part (small, medium, large, large5, large05, ladder, fine, fine47, friction, wallfreeze, wallfreeze71)" >&2; exit 1 ;;
+    *) echo "disorder.sh: unknown part $part (small, medium, large, large5, large05, ladder, fine, fine47, friction, wallfreeze, wallfreeze71, xl5)" >&2; exit 1 ;;
   esac
 done
