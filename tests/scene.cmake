@@ -72,6 +72,11 @@ add_test(NAME scene_disorder_poly3d COMMAND ${Python3_EXECUTABLE} ${scene}/check
 add_test(NAME scene_disorder_poured COMMAND ${Python3_EXECUTABLE} ${scene}/check_disorder.py poured)
 add_test(NAME scene_disorder_poured_poly_mpi COMMAND ${Python3_EXECUTABLE} ${scene}/check_disorder.py
   poured --np 2 --poly 0.1)
+# poured in 3D (the box turned after the pour): the counts, one top sphere per column, the
+# lattice's wall plane and depth, no deep overlap; serially and polydisperse on 2 ranks
+add_test(NAME scene_disorder_poured3d COMMAND ${Python3_EXECUTABLE} ${scene}/check_disorder.py poured --dim 3)
+add_test(NAME scene_disorder_poured3d_poly_mpi COMMAND ${Python3_EXECUTABLE} ${scene}/check_disorder.py
+  poured --dim 3 --np 2 --poly 0.1)
 # resume FILE (doc/checkpoints.md) of a poured cell: no second pour, the same wall.dat
 add_test(NAME scene_disorder_poured_resume COMMAND ${Python3_EXECUTABLE} ${scene}/check_disorder.py poured-resume)
 # wallfreeze D: the settled cell's discs below D r join the wall where they settled and stay;
@@ -82,6 +87,7 @@ add_test(NAME scene_disorder_wallfreeze_resume COMMAND ${Python3_EXECUTABLE} ${s
 set_tests_properties(scene_disorder_defaults scene_disorder_defaults_mpi scene_disorder_jitter
   scene_disorder_poly scene_disorder_poly3d scene_disorder_poured scene_disorder_poured_poly_mpi
   scene_disorder_poured_resume scene_disorder_wallfreeze scene_disorder_wallfreeze_resume
+  scene_disorder_poured3d scene_disorder_poured3d_poly_mpi
   PROPERTIES ENVIRONMENT "${test_env}" LABELS scene TIMEOUT 1800 SKIP_RETURN_CODE 77)
 # bad values stop the deck with an error that names the variable and the value
 set(shearcell ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell)

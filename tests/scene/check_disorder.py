@@ -12,8 +12,9 @@ settle), checked on small cells.
       another from another seed, every coordinate within jitter r of its site, no overlap
   check_disorder.py poly [--dim 3]   radii in [r(1-P), r(1+P)], the wall at r, mean mobile mass
       1, masses ~ r^dim, no overlap, the same on 2 ranks
-  check_disorder.py poured [--np N] [--poly P]   NT^2 discs poured, NT in the top layer, no
-      overlap deeper than overlap/warn (0.25 of R_i + R_j) after settling, no overlap warning
+  check_disorder.py poured [--np N] [--poly P] [--dim 3]   NT^2 discs poured (NT^2 NZ spheres),
+      NT (NT NZ) in the top layer, no overlap deeper than overlap/warn (0.25 of R_i + R_j) after
+      settling, no overlap warning; in 3D the turned cell has the lattice's wall plane and depth
   check_disorder.py poured-resume   a poured cell sheared in two chunks (restartevery) and resumed
       from the restart file of the first: no second pour, wall.dat as in the uninterrupted run
   check_disorder.py wallfreeze   a settled jittered cell with wallfreeze D: the wall gains
@@ -238,8 +239,10 @@ def poly(args):
 
 def poured(args):
     failures = []
-    NT = 9
+    NT, NZ = 9, (3 if args.dim == 3 else 1)    # NZ: the depth in 3D, in spheres
     variables = [("NT", NT), ("steps", 500), ("thermo", 100), ("packing", "poured"), ("poly", args.poly)]
+    if args.dim == 3:
+        variables += [("dim", 3), ("NZ", NZ)]
     with lammps_run.scratch() as work:
         rc, out = run(work, variables, args.np, name="poured")
         check(failures, rc == 0, f"the poured cell is made and sheared on {args.np} rank(s)")
@@ -248,22 +251,42 @@ def poured(args):
         a, box = atoms(work, "poured")
     print("\n".join(l for l in out.splitlines() if l.startswith("in.shearcell:")))
     mob = a["type"] != 2
-    check(failures, mob.sum() == NT * NT and (~mob).sum() == NT,
-          f"{mob.sum()} mobile discs ({NT * NT} asked) on {(~mob).sum()} wall discs")
-    check(failures, (a["type"] == 3).sum() == NT, f"{(a['type'] == 3).sum()} discs in the top layer ({NT} asked)")
-    # the top layer: the highest disc of each column
-    cols = np.minimum(np.floor((a["x"] - box[0][0]) / (box[0][1] - box[0][0]) * NT), NT - 1)
-    top = [a["y"][mob & (cols == c)].max() for c in range(NT)]
+    check(failures, mob.sum() == NT * NT * NZ and (~mob).sum() == NT * NZ,
+          f"{mob.sum()} mobile discs ({NT * NT * NZ} asked) on {(~mob).sum()} wall discs ({NT * NZ})")
+    check(failures, (a["type"] == 3).sum() == NT * NZ,
+          f"{(a['type'] == 3).sum()} discs in the top layer ({NT * NZ} asked)")
+    # the top layer: the highest disc of each column (NT in x, times NZ in z in 3D)
+    def column(q, d, n):
+        return np.minimum(np.floor((a[q] - box[d][0]) / (box[d][1] - box[d][0]) * n), n - 1)
+    cols = column("x", 0, NT) + (NT * column("z", 2, NZ) if args.dim == 3 else 0)
+    top = [a["y"][mob & (cols == c)].max() for c in range(NT * NZ)]
     tops = np.sort(a["y"][a["type"] == 3])
-    check(failures, np.all(np.abs(np.sort(top) - tops) < 0.5),
-          "the top layer is (still, within 0.5 r) the highest disc of each column")
+    if args.dim == 2:
+        check(failures, np.all(np.abs(np.sort(top) - tops) < 0.5),
+              "the top layer is (still, within 0.5 r) the highest disc of each column")
+    else:
+        # in 3D a top sphere, held in x and z while it settles, can sink between the spheres
+        # below it (doc/disorder.md): it stays in its column, one per column
+        check(failures, sorted(cols[a["type"] == 3]) == list(range(NT * NZ)),
+              "one top sphere in each column")
     r = a["radius"][mob]
     P = args.poly
     check(failures, r.min() >= 1 - P - 1e-12 and r.max() <= 1 + P + 1e-12, f"radii in [{1 - P}, {1 + P}]")
     check(failures, abs(a["mass"][mob].mean() - 1) < 1e-12, "mean mobile mass 1")
-    worst = deepest_overlap(a, box, 2)
+    worst = deepest_overlap(a, box, args.dim)
     check(failures, worst < OVERLAP_WARN,
           f"deepest overlap {worst:.4f} of R_i + R_j, below overlap/warn {OVERLAP_WARN}")
+    if args.dim == 3:
+        # the turned cell: the wall is the lattice's wall plane (y = 0, 2r s apart in x and z),
+        # the box periodic in z with the lattice's depth, every sphere inside it
+        wall = a["type"] == 2
+        s = 1 + args.poly
+        sites = sorted((round(x / (2 * s)), round(z / (2 * s))) for x, z in zip(a["x"][wall], a["z"][wall]))
+        check(failures, np.all(np.abs(a["y"][wall]) < 1e-12) and sites == [(i, k) for i in range(NT) for k in range(NZ)],
+              "the wall is the lattice's wall plane (y = 0, NT x NZ sites 2r s apart)")
+        check(failures, abs(box[2][0] + s) < 1e-12 and abs(box[2][1] - (2 * NZ - 1) * s) < 1e-12
+              and a["z"].min() >= box[2][0] and a["z"].max() < box[2][1],
+              f"the depth is the lattice's, z in [{box[2][0]:g}, {box[2][1]:g}), every sphere inside")
     check(failures, "overlap" not in out.lower().replace("overlap/warn", ""),
           "no overlap warning from the style")
     check(failures, a["y"][mob].min() > 0.5, "no disc fell through the wall")
