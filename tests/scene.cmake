@@ -99,5 +99,10 @@ add_deck_test(scene_disorder_bad_packing ${shearcell} --var packing heap
   --expect-error "ERROR: in.shearcell: packing = heap: must be lattice or poured")
 add_deck_test(scene_disorder_bad_settle ${shearcell} --var settle -1
   --expect-error "ERROR: in.shearcell: settle = -1: must be >= 0")
+# a pour that ends at poursteps with every disc in but not at rest says so (81 discs are in
+# after about 24000 steps and at rest after about 27000)
+add_deck_test(scene_disorder_pour_not_at_rest ${shearcell} --var NT 9 --var packing poured
+  --var poursteps 25000 --var steps 100
+  --expect "WARNING: in.shearcell: packing poured: not at rest after poursteps = 25000 steps")
 set_tests_properties(scene_disorder_bad_jitter scene_disorder_bad_poly scene_disorder_bad_packing
-  scene_disorder_bad_settle PROPERTIES LABELS "deck;scene")
+  scene_disorder_bad_settle scene_disorder_pour_not_at_rest PROPERTIES LABELS "deck;scene")
