@@ -104,5 +104,9 @@ add_deck_test(scene_disorder_bad_settle ${shearcell} --var settle -1
 add_deck_test(scene_disorder_pour_not_at_rest ${shearcell} --var NT 9 --var packing poured
   --var poursteps 25000 --var steps 100
   --expect "WARNING: in.shearcell: packing poured: not at rest after poursteps = 25000 steps")
+# and so does a cell still moving at the end of settle (a jittered cell compacts for longer)
+add_deck_test(scene_disorder_settle_not_at_rest ${shearcell} --var NT 9 --var jitter 0.1 --var settle 300
+  --var steps 100 --expect "WARNING: in.shearcell: not at rest after settle = 300 steps")
 set_tests_properties(scene_disorder_bad_jitter scene_disorder_bad_poly scene_disorder_bad_packing
-  scene_disorder_bad_settle scene_disorder_pour_not_at_rest PROPERTIES LABELS "deck;scene")
+  scene_disorder_bad_settle scene_disorder_pour_not_at_rest scene_disorder_settle_not_at_rest
+  PROPERTIES LABELS "deck;scene")
