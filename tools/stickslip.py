@@ -225,7 +225,8 @@ def ensemble(rows, keys=ENSEMBLE_KEYS, seed="seed"):
     parameters) that differ only in `seed`; one row per group with its parameters, `seeds`
     (the seeds, ;-separated), `runs`, `cells_ok` (how many of them kept their slab on the wall),
     `overlap_warned` (how many had the style's overlap warning),
-    N (NT^2, times NZ in 3D, where NT is a parameter) and for each quantity Q of keys:
+    N (NT^2, times NZ in 3D: dim 3, or NZ given without dim; where NT is a parameter) and for
+    each quantity Q of keys:
     Q (mean over the seeds), Q_se, Q_n (finite values), Q_values (per seed, ;-separated)."""
     groups = {}
     for r in rows:
@@ -237,8 +238,10 @@ def ensemble(rows, keys=ENSEMBLE_KEYS, seed="seed"):
         members = sorted(members, key=lambda r: str(r.get(seed, "")))
         g = dict(ident)
         if "NT" in g:
+            # 3D: times NZ; in.shearcell3d sets dim itself, so a sweep of it has NZ but no dim
             nt = float(g["NT"])
-            g["N"] = int(round(nt * nt * (float(g.get("NZ", 1)) if str(g.get("dim", 2)) == "3" else 1)))
+            three = str(g.get("dim", "3" if "NZ" in g else "2")) == "3"
+            g["N"] = int(round(nt * nt * (float(g.get("NZ", 4)) if three else 1)))
         g["runs"] = len(members)
         g["seeds"] = ";".join(str(r.get(seed, "")) for r in members)
         g["cells_ok"] = sum(int(r.get("cell_ok", 1)) for r in members)

@@ -186,6 +186,16 @@ class Ensemble(unittest.TestCase):
         self.assertAlmostEqual(g["period_se"], 0.3 / np.sqrt(3), delta=0.02)
         self.assertTrue(np.isnan(groups["0.2"]["period_se"]))    # one seed: no error bar
 
+    def test_size_in_3d(self):
+        # N counts every particle: NT^2 NZ for a 3D sweep (dim 3, or in.shearcell3d's NZ alone)
+        with scratch() as top:
+            for name, params in (("a", {"NT": "9", "seed": "1"}), ("b", {"NT": "9", "NZ": "4", "seed": "1"}),
+                                 ("c", {"NT": "9", "NZ": "4", "dim": "2", "seed": "1"}),
+                                 ("d", {"NT": "9", "dim": "3", "seed": "1"})):
+                self.make_run(top, name, params, 3.0)
+            sizes = sorted(g["N"] for g in stickslip.ensemble(stickslip.run_table([top], 0.3, 0.0)))
+        self.assertEqual(sizes, [81, 81, 324, 324])    # dim 3 without NZ: in.shearcell's default 4
+
     def test_wall_files_cli(self):
         with scratch() as top:
             files = [self.make_run(top, f"s{k}", {"seed": str(k)}, p) for k, p in ((1, 3.0), (2, 3.3), (3, 2.7))]
