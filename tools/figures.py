@@ -97,9 +97,7 @@ def layers(args):
 
 
 def friction(args):
-    rows = []
-    for table in args.tables:
-        rows += [r for r in csv.DictReader(open(table)) if all(r.get(c) in v.split(",") for c, v in args.where)]
+    rows = read_tables(args.tables, args.where)
     # runs where the slab left the wall or the style warned of a deep overlap: shown, not fitted
     warned = [r for r in rows if r.get("overlap_warned", "0") not in ("0", "")]
     bad = [r for r in rows if r not in warned and (r.get("cell_ok") == "0" or r[args.y] in ("", "nan"))]
@@ -145,6 +143,18 @@ def friction(args):
     fig.savefig(args.output, dpi=args.dpi)
 
 
+def read_tables(tables, where):
+    """The rows of the CSV tables whose column COL is one of the comma-separated VALUES, for
+    each (COL, VALUES) of where ('0.1,': 0.1 or empty)."""
+    return [r for table in tables for r in csv.DictReader(open(table))
+            if all(r.get(c) in v.split(",") for c, v in where)]
+
+
+def where_option(parser):
+    parser.add_argument("--where", nargs=2, action="append", default=[], metavar=("COL", "VALUES"),
+                        help="only rows whose COL is one of the comma-separated VALUES ('0.1,' : 0.1 or empty)")
+
+
 def error_bars(rows, y):
     """The standard errors of column y (y_se, from tools/stickslip.py --ensemble) where a row
     averages several seeds, 0 elsewhere; None for a table without them."""
@@ -160,11 +170,7 @@ def series_label(row, by):
 
 
 def ensemble(args):
-    rows = []
-    for table in args.tables:
-        rows += list(csv.DictReader(open(table)))
-    rows = [r for r in rows if r.get(args.y) not in (None, "", "nan")
-            and all(r.get(c) in v.split(",") for c, v in args.where)]
+    rows = [r for r in read_tables(args.tables, args.where) if r.get(args.y) not in (None, "", "nan")]
     fig, ax = plt.subplots(figsize=(6.5, 5))
     labels = sorted({series_label(r, args.by) for r in rows}, key=lambda s: (s != "lattice", s))
     for label, marker in zip(labels, "osd^v<>p*h"):
@@ -235,8 +241,7 @@ def main():
     a.add_argument("tables", nargs="+")
     a.add_argument("--y", default="mean")
     a.add_argument("--by", action="append", default=[], help="columns that tell the series apart (a fit each)")
-    a.add_argument("--where", nargs=2, action="append", default=[], metavar=("COL", "VALUES"),
-                   help="keep rows whose COL is one of the comma-separated VALUES")
+    where_option(a)
     a.add_argument("--title")
     a.add_argument("-o", "--output", required=True)
     a = sub.add_parser("ensemble")
@@ -244,8 +249,7 @@ def main():
     a.add_argument("--x", default="N")
     a.add_argument("--y", default="period")
     a.add_argument("--by", action="append", default=[], help="columns that tell the series apart")
-    a.add_argument("--where", nargs=2, action="append", default=[], metavar=("COL", "VALUES"),
-                   help="only rows whose COL is one of the comma-separated VALUES ('0.1,' : 0.1 or empty)")
+    where_option(a)
     a.add_argument("--reference", type=float, help="draw x^REFERENCE through the lattice's first point")
     a.add_argument("--title")
     a.add_argument("-o", "--output", required=True)

@@ -123,6 +123,28 @@ def summary(t, s, drop=0.3, tmin=0.0, normal=None, smooth=0.1):
     return out
 
 
+def fit_line(x, y, sig=None):
+    """Least squares y = beta0 + beta1 x: (beta, cov, chi2, weighted), weighted by
+    sig (standard errors of y, used only if all finite and > 0; then cov follows from them and
+    chi2 says how well the line fits) or unweighted (cov from the scatter, NaN with two points;
+    chi2 NaN).  None where the points do not fix a line (fewer than two distinct x)."""
+    n = len(x)
+    A = np.column_stack([np.ones(n), x])
+    if n < 2 or np.linalg.matrix_rank(A) < 2:
+        return None
+    if sig is not None and not (np.all(np.isfinite(sig)) and np.all(sig > 0)):
+        sig = None
+    if sig is not None:
+        W = np.diag(1.0 / sig ** 2)
+        cov = np.linalg.inv(A.T @ W @ A)
+        beta = cov @ A.T @ W @ y
+        return beta, cov, float((((y - A @ beta) / sig) ** 2).sum()), True
+    beta = np.linalg.lstsq(A, y, rcond=None)[0]
+    cov = np.linalg.inv(A.T @ A) * float(((y - A @ beta) ** 2).sum()) / (n - 2) if n > 2 \
+        else np.full((2, 2), float("nan"))
+    return beta, cov, float("nan"), False
+
+
 def fit_friction(p, tau, se=None):
     """Least-squares tau = a + b p: a, b, their standard errors a_se, b_se, and the pressure
     a/b where the two terms are equal.  With se (standard errors of tau, all finite and > 0:
@@ -131,30 +153,15 @@ def fit_friction(p, tau, se=None):
     two points)."""
     p, tau = np.asarray(p, float), np.asarray(tau, float)
     ok = np.isfinite(p) & np.isfinite(tau)
-    n = int(ok.sum())
-    A = np.column_stack([np.ones(n), p[ok]])
-    sig = None
-    if se is not None:
-        s = np.asarray(se, float)[ok]
-        if np.all(np.isfinite(s)) and np.all(s > 0):
-            sig = s
+    fit = fit_line(p[ok], tau[ok], None if se is None else np.asarray(se, float)[ok])
     nan = float("nan")
-    if n < 2 or np.linalg.matrix_rank(A) < 2:    # one pressure: no line
-        return {"a": nan, "b": nan, "a_se": nan, "b_se": nan, "p_cross": nan, "points": n,
+    if fit is None:    # one pressure: no line
+        return {"a": nan, "b": nan, "a_se": nan, "b_se": nan, "p_cross": nan, "points": int(ok.sum()),
                 "weighted": False, "chi2": nan}
-    if sig is not None:
-        W = np.diag(1.0 / sig ** 2)
-        cov = np.linalg.inv(A.T @ W @ A)
-        beta = cov @ A.T @ W @ tau[ok]
-        chi2 = float((((tau[ok] - A @ beta) / sig) ** 2).sum())
-    else:
-        beta = np.linalg.lstsq(A, tau[ok], rcond=None)[0]
-        chi2 = nan
-        cov = np.linalg.inv(A.T @ A) * float(((tau[ok] - A @ beta) ** 2).sum()) / (n - 2) \
-            if n > 2 else np.full((2, 2), nan)
+    beta, cov, chi2, weighted = fit
     a, b = float(beta[0]), float(beta[1])
     return {"a": a, "b": b, "a_se": float(math.sqrt(cov[0, 0])), "b_se": float(math.sqrt(cov[1, 1])),
-            "p_cross": a / b if b else float("inf"), "points": n, "weighted": sig is not None,
+            "p_cross": a / b if b else float("inf"), "points": int(ok.sum()), "weighted": weighted,
             "chi2": chi2}
 
 
@@ -261,33 +268,14 @@ def fit_power(x, y, se=None):
     unweighted, a_se from the scatter (NaN with two points)."""
     x, y = np.asarray(x, float), np.asarray(y, float)
     ok = np.isfinite(x) & np.isfinite(y) & (x > 0) & (y > 0)
-    lx, ly = np.log(x[ok]), np.log(y[ok])
-    n = int(ok.sum())
-    A = np.column_stack([np.ones(n), lx])
+    ly = np.log(y[ok])
+    fit = fit_line(np.log(x[ok]), ly, None if se is None else np.asarray(se, float)[ok] / y[ok])
     nan = float("nan")
-    if n < 2:
-        return {"a": nan, "a_se": nan, "c": nan, "points": n, "weighted": False, "chi2": nan}
-    sig = None
-    if se is not None:
-        s = np.asarray(se, float)[ok] / y[ok]
-        if np.all(np.isfinite(s)) and np.all(s > 0):
-            sig = s
-    if sig is not None:
-        W = np.diag(1.0 / sig ** 2)
-        cov = np.linalg.inv(A.T @ W @ A)
-        beta = cov @ A.T @ W @ ly
-        chi2 = float(((ly - A @ beta) ** 2 / sig ** 2).sum())
-        a_se = math.sqrt(cov[1, 1])
-    else:
-        beta, res, *_ = np.linalg.lstsq(A, ly, rcond=None)
-        chi2 = nan
-        if n > 2:
-            s2 = float(((ly - A @ beta) ** 2).sum()) / (n - 2)
-            a_se = math.sqrt(s2 * np.linalg.inv(A.T @ A)[1, 1])
-        else:
-            a_se = nan
-    return {"a": float(beta[1]), "a_se": float(a_se), "c": float(math.exp(beta[0])), "points": n,
-            "weighted": sig is not None, "chi2": chi2}
+    if fit is None:
+        return {"a": nan, "a_se": nan, "c": nan, "points": int(ok.sum()), "weighted": False, "chi2": nan}
+    beta, cov, chi2, weighted = fit
+    return {"a": float(beta[1]), "a_se": float(math.sqrt(cov[1, 1])), "c": float(math.exp(beta[0])),
+            "points": int(ok.sum()), "weighted": weighted, "chi2": chi2}
 
 
 def repeats(values, kmax=8):

@@ -330,14 +330,18 @@ def wallfreeze(args):
 
 
 def poured_resume(args):
-    """A cell sheared in two chunks and resumed from the restart file of the first, as the
-    uninterrupted run: poured by default, --what wallfreeze for a jittered cell with wallfreeze."""
+    return resumes([("packing", "poured"), ("poly", 0.1)])
+
+
+def wallfreeze_resume(args):
+    return resumes([("jitter", 0.1), ("settle", 2000), ("wallfreeze", 2.5)])
+
+
+def resumes(cell):
+    """The cell (its deck variables) sheared in two chunks and resumed from the restart file of
+    the first ends as the uninterrupted run, and prepares nothing again."""
     failures = []
-    variables = [("NT", 9), ("steps", 2000), ("thermo", 500), ("outevery", 50), ("restartevery", 1000)]
-    if args.what == "wallfreeze-resume":
-        variables += [("jitter", 0.1), ("settle", 2000), ("wallfreeze", 2.5)]
-    else:
-        variables += [("packing", "poured"), ("poly", 0.1)]
+    variables = [("NT", 9), ("steps", 2000), ("thermo", 500), ("outevery", 50), ("restartevery", 1000)] + cell
     with lammps_run.scratch() as work:
         full, resumed = os.path.join(work, "full"), os.path.join(work, "resumed")
         os.makedirs(full)
@@ -371,7 +375,7 @@ def main():
     args = ap.parse_args()
     return {"defaults": defaults, "jitter": jitter, "poly": poly, "poured": poured,
             "poured-resume": poured_resume, "wallfreeze": wallfreeze,
-            "wallfreeze-resume": poured_resume}[args.what](args)
+            "wallfreeze-resume": wallfreeze_resume}[args.what](args)
 
 
 if __name__ == "__main__":
