@@ -33,9 +33,9 @@
 using namespace LAMMPS_NS;
 using MathConst::MY_PI;
 
+using GranCohesive::COEFFICIENTS;
+
 namespace {
-// the five pair_coeff keywords, in the order restart files and data files store them
-const char *const KEYWORDS[] = {"kn", "gamman", "range", "gammas", "mu"};
 constexpr int NKEYS = PairGranHookeCohesive::NKEYS;
 
 constexpr double BIG = 1.0e300;
@@ -66,6 +66,8 @@ PairGranHookeCohesive::PairGranHookeCohesive(LAMMPS *lmp) : Pair(lmp)
   overlap_warn = 0.25;
   overlap_warned = 0;
   sized = terms_stale = 0;
+  natoms_checked = -1;
+  for (auto &w : dt_warned) w = 0;
   params = nullptr;
   dashpot_on = attract_on = friction_on = special_on = 0;
   for (auto &k : kernel) k = nullptr;
@@ -109,7 +111,7 @@ void PairGranHookeCohesive::allocate()
   memory->create(setflag, np1, np1, "pair:setflag");
   memory->create(cutsq, np1, np1, "pair:cutsq");
   for (int k = 0; k < NKEYS; k++)
-    memory->create(coeffs[k], np1, np1, fmt::format("pair:{}", KEYWORDS[k]).c_str());
+    memory->create(coeffs[k], np1, np1, fmt::format("pair:{}", COEFFICIENTS[k].keyword).c_str());
   memory->create(maxrad, np1, "pair:maxrad");
   memory->create(minmass, np1, "pair:minmass");
   memory->create(growth, np1, "pair:growth");
@@ -184,9 +186,8 @@ void PairGranHookeCohesive::coeff(int narg, char **arg)
   bool given[NKEYS] = {false, false, false, false, false};
   for (int iarg = 2; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
-    int k = 0;
-    while (k < NKEYS && key != KEYWORDS[k]) k++;
-    if (k == NKEYS)
+    const int k = GranCohesive::coefficient_index(key);
+    if (k < 0)
       error->all(FLERR,
                  "Pair gran/hooke/cohesive: unknown pair_coeff keyword {} "
                  "(expected kn, gamman, range, gammas or mu)",
@@ -199,10 +200,10 @@ void PairGranHookeCohesive::coeff(int narg, char **arg)
     if (given[k])
       error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff keyword {} given twice", key);
     value[k] = utils::numeric(FLERR, text, false, lmp);
-    const bool positive = (k == KN);    // kn > 0, every other coefficient >= 0
-    if (!std::isfinite(value[k]) || value[k] < 0.0 || (positive && value[k] == 0.0))
-      error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff {} must be {} 0, got {}", key,
-                 positive ? ">" : ">=", text);
+    const char *bound = GranCohesive::bound_broken(k, value[k]);
+    if (*bound)
+      error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff {} must be {}, got {}", key, bound,
+                 text);
     given[k] = true;
   }
   if (!given[KN]) error->all(FLERR, "Pair gran/hooke/cohesive: pair_coeff requires keyword kn");
@@ -237,10 +238,10 @@ void PairGranHookeCohesive::init_style()
   // within the attraction range are found as well
   neighbor->add_request(this);
 
-  // per type: the largest radius sets the cutoff, the smallest mass the contact period;
-  // particles that fix pour or fix deposit will insert count with their largest radius
+  // per type: the largest radius sets the cutoff; particles that fix pour or fix deposit
+  // will insert count with their largest radius (their masses count once they arrive)
   const int ntypes = atom->ntypes;
-  std::vector<double> rad(ntypes + 1, 0.0), mass(ntypes + 1, BIG);
+  std::vector<double> rad(ntypes + 1, 0.0);
   for (const char *style : {"^pour", "^deposit"})
     for (const auto &fix : modify->get_fix_by_style(style))
       for (int t = 1; t <= ntypes; t++) {
@@ -250,13 +251,9 @@ void PairGranHookeCohesive::init_style()
       }
   const double *radius = atom->radius;
   const int *type = atom->type;
-  for (int i = 0; i < atom->nlocal; i++) {
-    const int t = type[i];
-    rad[t] = MAX(rad[t], radius[i]);
-    mass[t] = MIN(mass[t], atom->rmass_flag ? atom->rmass[i] : atom->mass[t]);
-  }
+  for (int i = 0; i < atom->nlocal; i++) rad[type[i]] = MAX(rad[type[i]], radius[i]);
   MPI_Allreduce(rad.data(), maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
-  MPI_Allreduce(mass.data(), minmass, ntypes + 1, MPI_DOUBLE, MPI_MIN, world);
+  take_masses();
 
   // every type pair this style handles (as set, or mixed from I I and J J; under
   // pair_style hybrid only some are), packed for the kernel; the rest stay zero
@@ -290,8 +287,8 @@ void PairGranHookeCohesive::init_style()
   if (atom->molecular != Atom::ATOMIC)
     for (int k = 1; k < 4; k++)
       if (force->special_lj[k] != 1.0) special_on = 1;
+  for (auto &w : dt_warned) w = 0;
   update_terms();
-  check_timestep();
   check_integrators();
 
   overlap_warned = 0;
@@ -395,16 +392,35 @@ void PairGranHookeCohesive::setup()
 
 void PairGranHookeCohesive::mix(int i, int j)
 {
-  double value[NKEYS];
+  Param p;
   for (int k = 0; k < NKEYS; k++) {
     double **c = coeffs[k];
-    if (setflag[i][j] == 0) c[i][j] = sqrt(c[i][i] * c[j][j]);
+    if (setflag[i][j] == 0) {
+      check_coefficient(k, i, i, c[i][i]);
+      check_coefficient(k, j, j, c[j][j]);
+      c[i][j] = GranCohesive::mixed(c[i][i], c[j][j]);
+    }
+    check_coefficient(k, i, j, c[i][j]);
     c[j][i] = c[i][j];
-    value[k] = c[i][j];
+    p.*COEFFICIENTS[k].member = c[i][j];
   }
   const int np1 = atom->ntypes + 1;
-  params[i * np1 + j] =
-      params[j * np1 + i] = {value[KN], value[GAMMAN], value[RANGE], value[GAMMAS], value[MU]};
+  params[i * np1 + j] = params[j * np1 + i] = p;
+}
+
+/* ----------------------------------------------------------------------
+   the bounds of pair_coeff hold for every later change too: fix adapt writes
+   the coefficients in place, a restart file brings them back
+------------------------------------------------------------------------- */
+
+void PairGranHookeCohesive::check_coefficient(int k, int i, int j, double value) const
+{
+  const char *bound = GranCohesive::bound_broken(k, value);
+  if (*bound)
+    error->all(FLERR,
+               "Pair gran/hooke/cohesive: {} of types {} {} is {} at step {} (set by fix adapt "
+               "or read from a restart file): it must be {}, as in pair_coeff",
+               COEFFICIENTS[k].keyword, i, j, value, update->ntimestep, bound);
 }
 
 /* ----------------------------------------------------------------------
@@ -433,7 +449,23 @@ void PairGranHookeCohesive::update_terms()
                "store velocities: use comm_modify vel yes");
   bind_kernels();
   if (sized) update_growth();
+  check_timestep();
   terms_stale = 0;
+}
+
+// the smallest mass of each type, which sets its contact period; taken again when atoms
+// arrive or leave (fix pour, fix deposit, fix evaporate)
+void PairGranHookeCohesive::take_masses()
+{
+  const int ntypes = atom->ntypes;
+  std::vector<double> mass(ntypes + 1, BIG);
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = type[i];
+    mass[t] = MIN(mass[t], atom->rmass_flag ? atom->rmass[i] : atom->mass[t]);
+  }
+  MPI_Allreduce(mass.data(), minmass, ntypes + 1, MPI_DOUBLE, MPI_MIN, world);
+  natoms_checked = atom->natoms;
 }
 
 /* ----------------------------------------------------------------------
@@ -456,60 +488,62 @@ void PairGranHookeCohesive::update_growth()
 
 /* ----------------------------------------------------------------------
    warn when dt resolves the fastest contact poorly: the undamped period
-   2 pi sqrt(m_eff / kn) of the two lightest particles of a type pair, and
-   the relaxation times m_eff / gamman of the dashpot and m_eff / gammas of
-   the shear friction
+   2 pi sqrt(m_eff / (kn ftm2v)) of the two lightest particles of a type pair,
+   and the relaxation times m_eff / (gamman ftm2v) of the dashpot and
+   m_eff / (gammas ftm2v) of the shear friction (ftm2v: LAMMPS's force x time
+   / mass to velocity, 1 in lj, si, cgs, micro, nano).  Run at init, after
+   every change of a coefficient and when atoms arrive; each check warns when
+   dt crosses its bound, so a ramp of fix adapt warns once, not every step.
 ------------------------------------------------------------------------- */
 
 void PairGranHookeCohesive::check_timestep()
 {
   if (comm->me != 0) return;
-  const double dt = update->dt;
-  double **const kn = coeffs[KN];
+  const double dt = update->dt, ftm2v = force->ftm2v;
   const int ntypes = atom->ntypes;
-  double worst = 0.0, period = 0.0;
-  int wi = 0, wj = 0;
-  struct Relax {
-    const char *name;
-    double **gamma;
-    double worst, time;
-    int i, j;
-  } relax[2] = {{"gamman", coeffs[GAMMAN], 0.0, 0.0, 0, 0},
-                {"gammas", coeffs[GAMMAS], 0.0, 0.0, 0, 0}};
+  struct Worst {
+    double ratio = 0.0, time = 0.0;    // dt over the shortest time, and that time
+    int i = 0, j = 0;
+  } worst[NDTCHECKS];
+  double **const rate[NDTCHECKS] = {coeffs[KN], coeffs[GAMMAN], coeffs[GAMMAS]};
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
       if (!handled[i] || !handled[j]) continue;
       if (minmass[i] >= BIG || minmass[j] >= BIG) continue;    // no atoms of this type
       const double meff = minmass[i] * minmass[j] / (minmass[i] + minmass[j]);
-      const double t = 2.0 * MY_PI * sqrt(meff / kn[i][j]);
-      if (dt / t > worst) {
-        worst = dt / t;
-        period = t;
-        wi = i;
-        wj = j;
+      for (int c = 0; c < NDTCHECKS; c++) {
+        const double k = rate[c][i][j] * ftm2v;
+        if (!(k > 0.0)) continue;
+        const double t = c == DT_PERIOD ? 2.0 * MY_PI * sqrt(meff / k) : meff / k;
+        if (dt / t > worst[c].ratio) worst[c] = {dt / t, t, i, j};
       }
-      for (auto &r : relax)
-        if (r.gamma[i][j] > 0.0 && dt * r.gamma[i][j] / meff > r.worst) {
-          r.worst = dt * r.gamma[i][j] / meff;
-          r.time = meff / r.gamma[i][j];
-          r.i = i;
-          r.j = j;
-        }
     }
-  if (worst > DT_WARN)
+
+  auto crossed = [&](int c, double bound) {
+    const bool above = worst[c].ratio > bound;
+    const bool warn = above && !dt_warned[c];
+    dt_warned[c] = above;
+    return warn;
+  };
+  const Worst &w = worst[DT_PERIOD];
+  if (crossed(DT_PERIOD, DT_WARN))
     error->warning(
         FLERR,
         "Pair gran/hooke/cohesive: timestep {} is {:.3g} of the shortest contact "
-        "period {:.4g} (types {} {}, kn {}, lightest mass {}); keep it below {} of the "
+        "period {:.4g} (types {} {}, kn {}, lightest mass {}) at step {}; keep it below {} of the "
         "period for accuracy (a lone pair turns unstable at 1/pi, a dense packing near 0.18)",
-        dt, worst, period, wi, wj, kn[wi][wj], MIN(minmass[wi], minmass[wj]), DT_WARN);
-  for (const auto &r : relax)
-    if (r.worst > 1.0)
+        dt, w.ratio, w.time, w.i, w.j, coeffs[KN][w.i][w.j], MIN(minmass[w.i], minmass[w.j]),
+        update->ntimestep, DT_WARN);
+  for (int c : {DT_GAMMAN, DT_GAMMAS}) {
+    const Worst &r = worst[c];
+    const bool dashpot = c == DT_GAMMAN;
+    if (crossed(c, 1.0))
       error->warning(FLERR,
                      "Pair gran/hooke/cohesive: timestep {} exceeds the relaxation time "
-                     "m_eff/{} = {:.4g} of types {} {}: the {} is integrated unstably",
-                     dt, r.name, r.time, r.i, r.j,
-                     r.gamma == coeffs[GAMMAN] ? "dashpot" : "shear friction");
+                     "m_eff/{} = {:.4g} of types {} {}: the {} is integrated unstably (step {})",
+                     dt, dashpot ? "gamman" : "gammas", r.time, r.i, r.j,
+                     dashpot ? "dashpot" : "shear friction", update->ntimestep);
+  }
 }
 
 // the kernel for the terms in use and the dimension (2D: the planar kernel)
@@ -615,6 +649,10 @@ void PairGranHookeCohesive::unpack_reverse_comm(int n, int *list, double *buf)
 void PairGranHookeCohesive::check_point()
 {
   if (neighbor->ago == 0 || eflag_global || update->ntimestep == update->laststep) {
+    if (atom->natoms != natoms_checked) {    // inserted or removed: the lightest may be new
+      take_masses();
+      check_timestep();
+    }
     check_radii();
     report_pending(eflag_global);
   }
@@ -718,6 +756,13 @@ double PairGranHookeCohesive::single(int i, int j, int itype, int jtype, double 
   for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
   fforce = 0.0;
   if (factor_lj == 0.0) return 0.0;    // a special pair switched off
+  // pair_write evaluates atoms 0 and 1 of each rank: their radii set the contact distance
+  const int nall = atom->nlocal + atom->nghost;
+  if (i >= nall || j >= nall)
+    error->one(FLERR,
+               "Pair gran/hooke/cohesive: single() needs atoms {} and {}, this rank has {}: "
+               "pair_write takes the radii of the first two atoms, so create two first",
+               i, j, nall);
   const Param &p = params[itype * (atom->ntypes + 1) + jtype];
   const double radi = atom->radius[i], radj = atom->radius[j];
   const double radsum = radi + radj;
@@ -806,7 +851,8 @@ void PairGranHookeCohesive::read_restart_settings(FILE *fp)
 std::string PairGranHookeCohesive::keyword_line(int i, int j) const
 {
   std::string line;
-  for (int k = 0; k < NKEYS; k++) line += fmt::format(" {} {:.17g}", KEYWORDS[k], coeffs[k][i][j]);
+  for (int k = 0; k < NKEYS; k++)
+    line += fmt::format(" {} {:.17g}", COEFFICIENTS[k].keyword, coeffs[k][i][j]);
   return line;
 }
 
@@ -832,7 +878,7 @@ void *PairGranHookeCohesive::extract(const char *str, int &dim)
   }
   dim = 2;
   for (int k = 0; k < NKEYS; k++)
-    if (strcmp(str, KEYWORDS[k]) == 0) return (void *) coeffs[k];
+    if (strcmp(str, COEFFICIENTS[k].keyword) == 0) return (void *) coeffs[k];
   return nullptr;
 }
 

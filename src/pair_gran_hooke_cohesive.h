@@ -10,7 +10,7 @@
 #define LMP_PAIR_GRAN_HOOKE_COHESIVE_H
 
 #include "pair.h"
-#include "pair_gran_hooke_cohesive_lanes.h"
+#include "pair_gran_hooke_cohesive_coeffs.h"
 
 #include <utility>
 
@@ -47,8 +47,9 @@ class PairGranHookeCohesive : public Pair {
   struct PairBatch;    // pairs collected for the packed lanes
   struct Rows;         // one driver's share of the loop
 
-  // the pair_coeff keywords, in the order of Param, restart files and data files
+  // the pair_coeff keywords: the rows of GranCohesive::COEFFICIENTS
   enum Key { KN, GAMMAN, RANGE, GAMMAS, MU, NKEYS };
+  static_assert(NKEYS == GranCohesive::NCOEFFS, "one Key per row of the coefficient table");
 
   // entries of the global vector (compute pair gran/hooke/cohesive)
   enum { NPAIRS, NATTRACT, MAXOVERLAP, PDASHPOT, PFRICTION, NSTATS };
@@ -67,8 +68,14 @@ class PairGranHookeCohesive : public Pair {
   double cutoff_min;      // pair_style cutoff: the smallest cutoff of every type pair
   double overlap_warn;    // warn once when an overlap exceeds this fraction of R_i + R_j
   int overlap_warned;
-  int sized;          // cutinit is this run's: fix adapt may not outgrow it
-  int terms_stale;    // coefficients changed (fix adapt): choose terms and kernel anew
+  int sized;                // cutinit is this run's: fix adapt may not outgrow it
+  int terms_stale;          // coefficients changed (fix adapt): choose terms and kernel anew
+  bigint natoms_checked;    // atom count minmass was taken for: insertions take it anew
+
+  // timestep checks that warned: the contact period, the dashpot's and the shear friction's
+  // relaxation times; each warns when dt crosses its bound, not at every change above it
+  enum { DT_PERIOD, DT_GAMMAN, DT_GAMMAS, NDTCHECKS };
+  int dt_warned[NDTCHECKS];
 
   // a warning or error found on this rank, written by rank 0 at the next check point
   std::string pending_warning, pending_error;
@@ -96,6 +103,8 @@ class PairGranHookeCohesive : public Pair {
   void mix(int, int);
   void check_pair_modify();
   void update_terms();
+  void check_coefficient(int, int, int, double) const;
+  void take_masses();
   void check_timestep();
   void check_integrators();
   virtual void bind_kernels();

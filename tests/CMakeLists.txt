@@ -99,6 +99,7 @@ add_lammps_gtest(test_two_body)
 add_lammps_gtest(test_balance)
 add_lammps_gtest(test_style)
 add_lammps_gtest(test_workflows)
+add_lammps_gtest(test_checks_under_way)
 add_lammps_gtest(test_special_bonds NEEDS MOLECULE)
 add_lammps_gtest(test_bookkeeping)
 # the global vector on 2 ranks against one process
