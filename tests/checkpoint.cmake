@@ -34,6 +34,10 @@ add_checkpoint_test(checkpoint_resume_onesample PLAIN ${checkpoint}/test_checkpo
   --var every 100 --var outevery 100 --var vnoise 0.01 --var steps 2500)
 add_checkpoint_test(checkpoint_resume_3d SNAPSHOTS ${checkpoint}/test_checkpoint.py resume --deck 3d --snapshots)
 add_checkpoint_test(checkpoint_errors PLAIN ${checkpoint}/test_checkpoint.py errors)
+# each restart file's settings record: a resume with another setting of the cell (each in turn),
+# a 3D file in the 2D deck and back, missing outputs or record: an error naming the setting and
+# both values, and the run's files untouched; steps, restartevery, thermo may change
+add_checkpoint_test(checkpoint_resume_settings PLAIN ${checkpoint}/test_checkpoint.py settings)
 # tools/sweep killed with SIGKILL in the middle of a run (the sweep alone: its runs must die with
 # it; or its whole process group, as a lost node), started again: the same files byte for byte
 add_checkpoint_test(checkpoint_sweep_kill PLAIN ${checkpoint}/test_sweep_kill.py)

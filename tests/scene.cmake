@@ -40,7 +40,16 @@ add_deck_test(scene_shearcell3d_smoke ${CMAKE_SOURCE_DIR}/examples/shearcell/in.
 needs_for(dump_image dump_image.cpp)
 add_deck_test(scene_shearcell_snapshots ${dump_image} ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
   --var NT 7 --var steps 2000 --var thermo 1000 --var snapevery 1000 --var out cell
-  --expect "^\\s+2000\\s+0.2\\s+56\\s" --expect-files "cell.*.png" 3)
+  --expect "^\\s+2000\\s+0.2\\s+56\\s" --expect-files "cell.*.png" 3 --reject "^NOTE: in.shearcell: snapevery")
+# without dump image (dumpimage off stands in for a LAMMPS built without GRAPHICS) the deck runs,
+# leaves the snapshots out and says so once; a dumpimage other than auto or off is an error
+add_deck_test(scene_shearcell_snapshots_left_out ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
+  --var NT 7 --var steps 2000 --var thermo 1000 --var snapevery 1000 --var dumpimage off --var out cell
+  --expect "^\\s+2000\\s+0.2\\s+56\\s"
+  --expect "^NOTE: in.shearcell: snapevery = 1000: snapshots left out: dumpimage = off$"
+  --reject "(?s)^NOTE: in.shearcell: snapevery.*^NOTE: in.shearcell: snapevery" --expect-files "cell.*.png" 0)
+add_deck_test(scene_shearcell_bad_dumpimage ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
+  --var dumpimage yes --expect-error "ERROR: in.shearcell: dumpimage = yes: must be auto or off")
 add_deck_test(scene_shearcell_options ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
   --var NT 7 --var steps 2000 --var thermo 1000 --var toprot 1 --var dashpot 0 --var attract 0
   --var friction 0 --var layerevery 1000 --var ramp 0
@@ -50,7 +59,8 @@ add_deck_test(scene_shearcell_options ${CMAKE_SOURCE_DIR}/examples/shearcell/in.
 add_deck_test(scene_shearcell_serial_mpi ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
   --var NT 9 --var steps 3000 --var thermo 500 --same-as-np 2 --rtol 1e-7)
 set_tests_properties(scene_shearcell3d_smoke scene_shearcell_snapshots scene_shearcell_options
-  scene_shearcell_serial_mpi PROPERTIES LABELS "deck;scene")
+  scene_shearcell_serial_mpi scene_shearcell_snapshots_left_out scene_shearcell_bad_dumpimage
+  PROPERTIES LABELS "deck;scene")
 
 # the deck's disorder options (issue 13, doc/disorder.md), on 81-disc cells of a few thousand steps
 # at most.  Defaults: the default deck, the same with jitter 0 poly 0 packing lattice settle 0

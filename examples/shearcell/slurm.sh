@@ -35,6 +35,13 @@
 #   checkpoints : a restart file holds ~160 bytes per atom (measured: 362 kB for the 2D cell of
 #                 2256 discs; 52 MB at 327 000); RESTARTEVERY 100000 (the default) is a chunk of
 #                 ~2 min at 327 000 atoms on 32 cores: a job loses at most that.
+#   snapshots   : SNAPEVERY (default 100000) needs dump image with PNG support (the GRAPHICS
+#                 package from LAMMPS 4 Jul 2026 on, often missing on clusters): without it the
+#                 deck leaves the snapshots out and says so once in each job's log; DUMPIMAGE=off
+#                 does the same on any LAMMPS.
+# A job resumes only the run it belongs to: the deck checks each restart file's settings record
+# against the variables below (all from the environment the follow-ups inherit) and stops the
+# chain with an error naming any that differ.
 #SBATCH --job-name=shearcell
 #SBATCH --nodes=1
 #SBATCH --ntasks-per-node=32
@@ -97,7 +104,7 @@ args=(-in "$deck" -log "log.lammps.$CHAIN_LINK" -var shearcell "$here/in.shearce
       -var p "${P:-1e4}" -var vfr "${VFR:-0.5}" -var steps "${STEPS:-600000}"
       -var restartevery "${RESTARTEVERY:-100000}" -var outevery "${OUTEVERY:-100}"
       -var layerevery "${LAYEREVERY:-1000}" -var snapevery "${SNAPEVERY:-100000}"
-      -var thermo "${THERMO:-10000}")
+      -var dumpimage "${DUMPIMAGE:-auto}" -var thermo "${THERMO:-10000}")
 [ -z "$resume" ] || args+=(-var resume "${resume% *}")
 if ! mpirun -np "${SLURM_NTASKS:-${NP:-1}}" "$top/tools/lmp" "${args[@]}"; then
   [ -z "$next" ] || scancel "$next"

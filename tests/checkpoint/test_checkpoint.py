@@ -14,6 +14,13 @@
       for byte
   test_checkpoint.py errors
       the deck's errors name the variables; a restart file cut short is not taken as complete
+  test_checkpoint.py settings
+      every restart file goes with its settings record; a resume whose settings differ (each
+      setting that defines the cell in turn, two at once), a 3D file given to the 2D deck and a
+      2D one to the 3D deck, missing outputs, a missing or foreign record, a missing file: an
+      error naming the setting and both values (or the file), and not a byte of the run's files
+      changed, no file added; what a resume may change (steps, restartevery, thermo, numbers
+      written otherwise) resumes
 Everything runs in a scratch folder under $GRANCOH_TMP (the build folder's tests/tmp).
 """
 import argparse
@@ -145,6 +152,7 @@ def resume(args, top):
         shutil.copytree(full, res, ignore=shutil.ignore_patterns("*.restart.*", "log.lammps"))
         name = os.path.basename(newest[0])
         shutil.copy(newest[0], os.path.join(res, name))
+        shutil.copy(newest[0] + ".settings", os.path.join(res, name + ".settings"))
         for f in glob.glob(os.path.join(res, "*.dat")):
             cut_after(f, k)
         _, log = run(deck, res, dict(v, resume=name), args.np)
@@ -152,7 +160,7 @@ def resume(args, top):
         # the restart files the resumed run did not write are those of the copied run: only the
         # ones it wrote are compared
         later = [n for n in outputs(res) if ".restart." not in n or
-                 os.path.getmtime(os.path.join(res, n)) > os.path.getmtime(os.path.join(res, name))]
+                 os.path.getmtime(os.path.join(res, n)) > os.path.getmtime(os.path.join(res, name + ".settings"))]
         differ = [n for n in later if not filecmp.cmp(os.path.join(full, n), os.path.join(res, n), shallow=False)]
         check(outputs(res, False) == outputs(full, False),
               f"resumed at {k}: the same output files as the uninterrupted run")
@@ -186,16 +194,117 @@ def errors(args, top):
               f"a restart file cut to {cut} of {len(data)} bytes is incomplete: the other one is the newest")
 
 
+def snapshot(folder):
+    """{file name: bytes} of every file in folder but log.lammps"""
+    return {n: open(os.path.join(folder, n), "rb").read() for n in sorted(os.listdir(folder))
+            if n != "log.lammps"}
+
+
+def refused(deck, folder, variables, messages, what):
+    """A resume in folder that must stop with an error printing every one of messages and
+    leave the folder's files as they were (not one byte changed, none added)."""
+    before = snapshot(folder)
+    code, out = run(deck, folder, variables, 1, expect_ok=False)
+    missing = [m for m in messages if m not in out]
+    check(code != 0 and not missing, f"{what}: an error saying " + "; ".join(f"'{m}'" for m in messages) +
+          (f" (exit {code}; missing: {missing})" if code == 0 or missing else ""))
+    if code != 0 and missing:
+        print("\n".join(l for l in out.splitlines() if "ERROR" in l)[-2000:])
+    after = snapshot(folder)
+    changed = sorted(n for n in set(before) | set(after) if before.get(n) != after.get(n))
+    check(not changed, f"{what}: the folder's files as they were" + (f" (changed or added: {changed})" if changed else ""))
+
+
+def settings(args, top):
+    v = {"NT": 5, "steps": 300, "restartevery": 100, "thermo": 100, "layerevery": 100}
+    cell = os.path.join(top, "cell")
+    run(DECK2, cell, v, 1)       # restart files of steps 100 and 300 (.1), 200 (.2), with records
+    r1, r2 = (os.path.join(cell, f"shearcell.restart.{i}") for i in (1, 2))
+    check(lammps_run.restart_step(r2) == 200 and lammps_run.restart_step(r1) == 300,
+          "restartevery 100 of 300 steps: shearcell.restart.2 of step 200, .1 of step 300")
+    record = open(r2 + ".settings").read() if os.path.exists(r2 + ".settings") else ""
+    check("variable rs_wasstep string 200" in record and "variable rs_wasname index dim NT NZ p vfr dt" in record
+          and "variable rs_was index 2 5 4 1e4 0.5 1e-4" in record,
+          "shearcell.restart.2.settings: the step and the settings as LAMMPS index variables")
+    resume = dict(v, resume="shearcell.restart.2")
+    # every setting that defines the cell, changed alone: the error names it with both values
+    changed = [("NT", 5, 7), ("NZ", 4, 6), ("p", "1e4", "2e4"), ("vfr", 0.5, 1), ("dt", "1e-4", "5e-5"),
+               ("mass", "1.0", 2), ("kn", "5e6", "1e6"), ("gamman", "1e3", 500), ("range", 0.05, 0.1),
+               ("gammas", 30, 10), ("mu", 0.5, 0.3), ("dashpot", 1, 0), ("attract", 1, 0), ("friction", 1, 0),
+               ("toprot", 0, 1), ("ramp", 0.05, 0.1), ("seed", 4928459, 1234), ("vnoise", 0, 0.01),
+               ("every", 10, 20), ("outevery", 100, 50), ("layerevery", 100, 50), ("jitter", 0, 0.1),
+               ("poly", 0, 0.1), ("settle", 0, 100), ("wallfreeze", 0, 1), ("pourg", 100, 50),
+               ("poursteps", 500000, 1000)]
+    for name, was, now in changed:
+        refused(DECK2, cell, dict(resume, **{name: now}),
+                [f"ERROR: in.shearcell: resume = shearcell.restart.2: {name} = {was} in the restart file "
+                 f"(its settings record shearcell.restart.2.settings), {name} = {now} in this run",
+                 "1 setting(s) of the cell differ"], f"{name} {was} -> {now}")
+    refused(DECK2, cell, dict(resume, packing="poured"),
+            ["packing = lattice in the restart file", "packing = poured in this run",
+             "settle = 0 in the restart file", "settle = 20000 in this run", "2 setting(s) of the cell differ"],
+            "packing lattice -> poured (which settles 20000 steps)")
+    refused(DECK2, cell, dict(resume, NT=7, kn="1e6"),
+            ["NT = 5 in the restart file", "NT = 7 in this run", "kn = 5e6 in the restart file",
+             "kn = 1e6 in this run", "2 setting(s) of the cell differ"], "NT and kn changed at once")
+    refused(DECK2, cell, dict(resume, dim=3),
+            ["resume = shearcell.restart.2 holds a 2D cell (dim = 2 in shearcell.restart.2.settings) "
+             "and this run is 3D (dim = 3)"], "dim 2 -> 3")
+    # the deck's own defaults count too: a setting left out of the resume's command line
+    refused(DECK2, cell, {k: val for k, val in resume.items() if k != "layerevery"},
+            ["layerevery = 100 in the restart file", "layerevery = 0 in this run"], "layerevery left out")
+    # the files a resume needs
+    refused(DECK2, cell, dict(v, resume="shearcell.restart.7"),
+            ["ERROR: in.shearcell: resume = shearcell.restart.7: no such file"], "a restart file that is not there")
+    bare = os.path.join(top, "bare")
+    os.makedirs(bare)
+    shutil.copy(r2, bare)
+    refused(DECK2, bare, resume, ["its settings record shearcell.restart.2.settings is missing"], "no record")
+    if os.path.exists(r2 + ".settings"):
+        shutil.copy(r2 + ".settings", bare)
+    refused(DECK2, bare, resume, ["ERROR: in.shearcell: resume = shearcell.restart.2: shearcell.wall.dat is missing"],
+            "no wall.dat")
+    shutil.copy(os.path.join(cell, "shearcell.wall.dat"), bare)
+    refused(DECK2, bare, resume, ["shearcell.layers.dat is missing (layerevery = 100)"], "no layers.dat")
+    shutil.copy(os.path.join(cell, "shearcell.layers.dat"), bare)
+    if os.path.exists(r1 + ".settings"):
+        shutil.copy(r1 + ".settings", os.path.join(bare, "shearcell.restart.2.settings"))
+    refused(DECK2, bare, resume, ["resume = shearcell.restart.2 is of step 200 and its settings record "
+                                  "shearcell.restart.2.settings of step 300"], "the record of another restart file")
+    # 3D into the 2D deck and 2D into the 3D deck: refused before a file is touched
+    cell3 = os.path.join(top, "cell3d")
+    v3 = {"NT": 5, "NZ": 3, "steps": 200, "restartevery": 100, "thermo": 100, "layerevery": 100, "shearcell": DECK2}
+    run(DECK3, cell3, v3, 1)
+    refused(DECK2, cell3, dict(v3, out="shearcell3d", resume="shearcell3d.restart.1"),
+            ["ERROR: in.shearcell: resume = shearcell3d.restart.1 holds a 3D cell (dim = 3 in "
+             "shearcell3d.restart.1.settings) and this run is 2D (dim = 2): resume a 3D cell with in.shearcell3d"],
+            "a 3D restart file given to in.shearcell")
+    refused(DECK3, cell, dict(resume, shearcell=DECK2, out="shearcell"),
+            ["ERROR: in.shearcell: resume = shearcell.restart.2 holds a 2D cell (dim = 2 in "
+             "shearcell.restart.2.settings) and this run is 3D (dim = 3): resume a 3D cell with in.shearcell3d, "
+             "a 2D cell with in.shearcell"], "a 2D restart file given to in.shearcell3d")
+    # what a resume may change: steps, restartevery (at a chunk end of it), thermo; the numbers
+    # compare by value (1e-4 is 0.0001, 1e4 is 10000)
+    ok = os.path.join(top, "free")
+    shutil.copytree(cell, ok)
+    code, out = run(DECK2, ok, dict(resume, steps=400, restartevery=200, thermo=50, dt="0.0001", p=10000), 1,
+                    expect_ok=False)
+    check(code == 0 and "resuming from shearcell.restart.2 at step 200 of 400" in out,
+          "steps 400, restartevery 200, thermo 50, dt 0.0001, p 10000: resumes" + ("" if code == 0 else f" (exit {code})"))
+    if code != 0:
+        print("\n".join(l for l in out.splitlines() if "ERROR" in l)[-2000:])
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("what", choices=["default", "resume", "errors"])
+    ap.add_argument("what", choices=["default", "resume", "errors", "settings"])
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--snapshots", action="store_true", help="snapevery 1000 (dump image)")
     ap.add_argument("--deck", choices=["2d", "3d"], default="2d")
     ap.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"))
     args = ap.parse_args()
     with lammps_run.scratch("checkpoint-") as top:
-        {"default": default, "resume": resume, "errors": errors}[args.what](args, top)
+        {"default": default, "resume": resume, "errors": errors, "settings": settings}[args.what](args, top)
     return report()
 
 

@@ -350,7 +350,7 @@ def resumes(cell):
         check(failures, rc == 0, "the cell runs in two chunks with restart files")
         if rc:
             return finish(failures)
-        for name in ("cell.wall.dat", "cell.restart.1"):
+        for name in ("cell.wall.dat", "cell.restart.1", "cell.restart.1.settings"):
             with open(os.path.join(full, name), "rb") as f, open(os.path.join(resumed, name), "wb") as g:
                 g.write(f.read())
         rc, out = run(resumed, variables + [("resume", "cell.restart.1")], name="cell", wrap=False)
