@@ -40,6 +40,12 @@ constexpr int NKEYS = PairGranHookeCohesive::NKEYS;
 
 constexpr double BIG = 1.0e300;
 
+// restart files open the style's settings with this tag, the layout's number and the number of
+// coefficients per type pair: a file of another layout is an error, not numbers read out of
+// place.  Layout 1, the files of version 0.1, had no tag and is read as it was written.
+constexpr int RESTART_TAG = 0x484f4347;    // "GCOH" in a little-endian file
+constexpr int RESTART_LAYOUT = 2;
+
 // dt above this fraction of the shortest contact period 2 pi sqrt(m_eff / kn) draws a warning
 constexpr double DT_WARN = 0.1;
 }    // namespace
@@ -560,8 +566,7 @@ void PairGranHookeCohesive::bind_kernels()
       if (p.kn == 0.0) continue;    // a pair of another sub-style under pair_style hybrid
       if (uniform < 0) uniform = i * np1 + j;
       const Param &q = params[uniform];
-      same = same && p.kn == q.kn && p.gamman == q.gamman && p.range == q.range &&
-          p.gammas == q.gammas && p.mu == q.mu;
+      for (const auto &c : COEFFICIENTS) same = same && p.*c.member == q.*c.member;
     }
   if (!same) uniform = -1;
   kernel_table<PlainSink>(kernel);
@@ -831,12 +836,29 @@ void PairGranHookeCohesive::read_restart(FILE *fp)
 
 void PairGranHookeCohesive::write_restart_settings(FILE *fp)
 {
+  const int head[3] = {RESTART_TAG, RESTART_LAYOUT, NKEYS};
+  fwrite(head, sizeof(int), 3, fp);
   fwrite(&overlap_warn, sizeof(double), 1, fp);
   fwrite(&cutoff_min, sizeof(double), 1, fp);
 }
 
 void PairGranHookeCohesive::read_restart_settings(FILE *fp)
 {
+  int head[3] = {0, 1, NKEYS};    // layout 1 (untagged) unless the tag is there
+  if (comm->me == 0) {
+    utils::sfread(FLERR, head, sizeof(int), 1, fp, nullptr, error);
+    if (head[0] == RESTART_TAG)
+      utils::sfread(FLERR, head + 1, sizeof(int), 2, fp, nullptr, error);
+    else if (fseek(fp, -(long) sizeof(int), SEEK_CUR) != 0)
+      error->one(FLERR, "Pair gran/hooke/cohesive: cannot read the restart file back");
+  }
+  MPI_Bcast(head, 3, MPI_INT, 0, world);
+  if (head[0] == RESTART_TAG && (head[1] != RESTART_LAYOUT || head[2] != NKEYS))
+    error->all(FLERR,
+               "Pair gran/hooke/cohesive: the restart file has layout {} with {} coefficients per "
+               "type pair; this version reads layout {} with {} (and the untagged layout 1): "
+               "write it anew with the version that wrote it (write_data keeps the coefficients)",
+               head[1], head[2], RESTART_LAYOUT, (int) NKEYS);
   double value[2];
   if (comm->me == 0) utils::sfread(FLERR, value, sizeof(double), 2, fp, nullptr, error);
   MPI_Bcast(value, 2, MPI_DOUBLE, 0, world);

@@ -112,6 +112,56 @@ TEST(AdaptBounds, RestartFileWithAValueOutOfBounds)
   EXPECT_NE(msg.find("gamman of types 1 1 is -12.345678901234567"), std::string::npos) << msg;
 }
 
+// a restart file of the style as written, and its settings' head (tag, layout, coefficients)
+std::string tagged_restart(const std::string &file)
+{
+  Lammps L;
+  two_discs(L);
+  L.cmds({"pair_coeff * * kn 1e4 gamman 7.5", "run 0 post no", "write_restart " + file});
+  return read_file(file);
+}
+
+std::string head_of(int layout, int ncoeffs)
+{
+  const int head[3] = {0x484f4347, layout, ncoeffs};
+  return std::string(reinterpret_cast<const char *>(head), sizeof head);
+}
+
+void write_bytes(const std::string &file, const std::string &bytes)
+{
+  std::ofstream(file, std::ios::binary) << bytes;
+}
+
+TEST(RestartLayout, AnotherLayoutIsAnError)
+{
+  const std::string file = testing::TempDir() + "layout.restart";
+  std::string bytes = tagged_restart(file);
+  const size_t at = bytes.find(head_of(2, 5));
+  ASSERT_NE(at, std::string::npos) << "the head is in the file";
+  for (const auto &other : {head_of(3, 5), head_of(2, 6)}) {
+    write_bytes(file, bytes.substr(0, at) + other + bytes.substr(at + other.size()));
+    Lammps L;
+    const std::string msg = L.error_of("read_restart " + file);
+    EXPECT_NE(msg.find("the restart file has layout"), std::string::npos) << msg;
+  }
+}
+
+TEST(RestartLayout, UntaggedFilesOfTheFirstLayoutAreRead)
+{
+  // a file of version 0.1: the same settings and coefficients without the head
+  const std::string file = testing::TempDir() + "untagged.restart";
+  const std::string bytes = tagged_restart(file);
+  const size_t at = bytes.find(head_of(2, 5));
+  ASSERT_NE(at, std::string::npos);
+  write_bytes(file, bytes.substr(0, at) + bytes.substr(at + 12));
+  Lammps L;
+  L.cmds({"read_restart " + file, "comm_modify vel yes", "run 0 post no"});
+  int dim = 0;
+  auto **gamman = (double **) L.lmp->force->pair->extract("gamman", dim);
+  EXPECT_EQ(gamman[1][2], 7.5);
+  EXPECT_NEAR(L.force(2)[0], 1e4 * 0.01, 1e-9);
+}
+
 /* ---------------------------------------------------------------------- */
 // the contact period checked again when kn changes and when particles arrive
 
