@@ -27,3 +27,9 @@ add_test(NAME scaling_model_tiny COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DI
   --tables ${CMAKE_CURRENT_BINARY_DIR}/scaling-tiny/tables.md)
 set_tests_properties(scaling_model_tiny PROPERTIES ENVIRONMENT "${test_env}" LABELS bench TIMEOUT 600
   FIXTURES_REQUIRED scaling_tiny_csv)
+
+# tools/bench on a LAMMPS without OPENMP (threads table left out, with a note) or without
+# GRANULAR (an error naming it): the host LAMMPS behind a wrapper that hides the package
+add_test(NAME bench_without_packages COMMAND ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench/test_packages.py -v)
+set_tests_properties(bench_without_packages PROPERTIES ENVIRONMENT "${test_env}" LABELS bench TIMEOUT 600)

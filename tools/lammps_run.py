@@ -31,6 +31,7 @@ Thermo output (LAMMPS's screen output or log file):
                   (failures, largest relative difference)
 """
 import os
+import re
 import struct
 import subprocess
 import tempfile
@@ -101,6 +102,17 @@ def host_lammps(**extra):
     plugin = os.environ.get("GRANCOH_BUILD") or os.path.join(TOP, "build")
     ld = ":".join(p for p in [plugin, os.path.dirname(lmp), os.environ.get("LD_LIBRARY_PATH", "")] if p)
     return lmp, environment(LD_LIBRARY_PATH=ld, **extra)
+
+
+def installed_packages():
+    """The optional packages of the LAMMPS tools/lmp runs, from its `-h` ("Installed packages:")."""
+    lmp, env = host_lammps()
+    out = subprocess.run([lmp, "-h"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                         env=env, timeout=120).stdout
+    block = re.search(r"Installed packages:\s*\n\s*\n(.*?)\n\s*\n", out, re.S)
+    if not block:
+        raise RuntimeError(f"`{lmp} -h` lists no installed packages:\n{out[-2000:]}")
+    return set(block.group(1).split())
 
 
 def scratch(prefix="grancoh-"):
