@@ -21,3 +21,12 @@ add_test(NAME python_shearcell_mpi COMMAND ${check_py} --np 2 --same-as-np 1 --e
   --expect slips 1 1 -- --NT 9 --steps 15000 --p 2e4 --vfr 1.0)
 set_tests_properties(python_shearcell python_shearcell_mpi PROPERTIES ENVIRONMENT "${python_env}"
   LABELS "python;scene" TIMEOUT 1800)
+
+# tools/python from a clean environment (no PYTHONPATH, no LD_LIBRARY_PATH), serial and on 2
+# ranks: the module, the library and the plugin of the LAMMPS under test
+add_test(NAME python_tools_python COMMAND ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/python/check_tools_python.py)
+add_test(NAME python_tools_python_mpi COMMAND ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/python/check_tools_python.py --np 2)
+set_tests_properties(python_tools_python python_tools_python_mpi PROPERTIES
+  ENVIRONMENT "${test_env}" LABELS python TIMEOUT 600)
