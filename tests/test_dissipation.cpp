@@ -3,12 +3,18 @@
 // sum, half of each pair's power to each partner.  Against a pair-by-pair reference and a
 // two-body case worked by hand; summed over the atoms against the global vector (compute
 // pair) on one process and on 2 ranks (test_dissipation_np2), newton on and off, 2D and 3D;
-// zero for terms that do not dissipate; special bonds; the /omp style against the plain one; the values of a step fix pair did not trigger refused.
+// zero for terms that do not dissipate; special bonds; the /omp style against the plain one; the values of a step fix pair did not trigger refused;
+// under pair_style hybrid one instance by its name, two by gran/hooke/cohesive:N (LAMMPS 4 Jul
+// 2026; 4 Feb 2025's fix pair refuses it) or as the plain and the /omp style, and the manual's
+// examples of it run as it says.
 #include "reference_model.h"
 
 #include "comm.h"
 #include "fix.h"
 
+#include <functional>
+#include <map>
+#include <regex>
 #include <tuple>
 
 using namespace grancoh_test;
@@ -353,6 +359,338 @@ TEST(Omp, EachAtomAsThePlainStyle)
                              " steps, atom " + std::to_string(t + 1));
         }
       }
+}
+
+/* ---------------------------------------------------------------------- */
+// pair_style hybrid: each instance tallies the pairs of its own type pairs; fix pair reads one
+// instance.  One instance is found by its name; two instances of one style by fix pair's
+// "gran/hooke/cohesive:N", which LAMMPS 4 Feb 2025 refuses at every run (its fix pair cuts ":N"
+// off its copy of the name when the fix is defined and looks the bare name up again at init,
+// where both instances match), and 4 Jul 2026 takes; the plain and the /omp style as the two
+// instances work in both.  Which versions refuse is the manual's statement: a version between
+// the two may do either, and is checked for what it does.
+
+const int VERSION_REFUSES = 20250204, VERSION_TAKES = 20260704;
+const std::string NOT_FOUND = "Pair style gran/hooke/cohesive for fix pair not found";
+
+// two types in turn, 64 discs in 2D or 64 spheres in 3D (even rows: a neighbour across a row is of
+// the same type), none periodic (run 0: the bodies as made)
+std::vector<Body> two_type_cluster(Lammps &L, int dim)
+{
+  return random_cluster(L, dim, dim == 2 ? 8 : 4, 13, false, "on", 2);
+}
+
+// each atom's share of the pairs whose coefficients coeffs_of(type i, type j) gives (nullptr:
+// a pair of another sub-style), atom types 1 and 2 in turn as random_cluster() makes them
+std::vector<Power> reference_shares(const std::vector<Body> &bodies,
+                                    const std::function<const Coeffs *(int, int)> &coeffs_of)
+{
+  std::vector<Power> want(bodies.size(), Power{0, 0, 0});
+  for (size_t a = 0; a < bodies.size(); a++)
+    for (size_t b = a + 1; b < bodies.size(); b++) {
+      const Coeffs *c = coeffs_of(1 + a % 2, 1 + b % 2);
+      if (!c) continue;
+      const Power p = reference_power(bodies[a], bodies[b], *c);
+      for (int k = 0; k < 3; k++) {
+        want[a][k] += 0.5 * p[k];
+        want[b][k] += 0.5 * p[k];
+      }
+    }
+  return want;
+}
+
+// the global dissipation (entries 4 and 5) of compute `id`, tallied at run 0's setup
+std::array<double, 2> global_power_of(Lammps &L, const std::string &id)
+{
+  auto *c = L.lmp->modify->get_compute_by_id(id);
+  EXPECT_NE(c, nullptr) << id;
+  if (!c) return {0, 0};
+  c->compute_vector();
+  return {c->vector[3], c->vector[4]};
+}
+
+void expect_shares(const std::vector<Power> &got, const std::vector<Power> &want, const std::string &what)
+{
+  ASSERT_EQ(got.size(), want.size()) << what;
+  const double scale = total(want)[2];
+  ASSERT_GT(total(want)[0], 1.0) << what << ": the pairs must dissipate in the dashpot";
+  ASSERT_GT(total(want)[1], 1.0) << what << ": and in friction";
+  for (size_t t = 0; t < got.size(); t++)
+    expect_power(got[t], want[t], 1e-12 * (scale + 1.0), what + ", atom " + std::to_string(t + 1));
+}
+
+int lammps_version()
+{
+  Lammps L;
+  return L.lmp->num_ver;
+}
+
+bool has_omp_style()
+{
+  Lammps L;
+  return L.lmp->force->pair_map->count("gran/hooke/cohesive/omp") > 0;
+}
+
+const Coeffs HYBRID_A{5e3, 20.0, 0.0, 30.0, 0.5}, HYBRID_B{4e3, 35.0, 0.05, 20.0, 0.4};
+
+// the two instances: type pair 1 1 by the first, 1 2 and 2 2 by the second (a cutoff of its own)
+void two_instances(Lammps &L, const std::string &first, const std::string &second)
+{
+  L.cmds({"pair_style hybrid " + first + " " + second + " cutoff 3.0",
+          HYBRID_A.pair_coeff("1 1 " + first + (first == second ? " 1" : "")),
+          HYBRID_B.pair_coeff("1 2 " + second + (first == second ? " 2" : "")),
+          HYBRID_B.pair_coeff("2 2 " + second + (first == second ? " 2" : ""))});
+}
+
+const Coeffs *first_instance(int ti, int tj) { return ti == 1 && tj == 1 ? &HYBRID_A : nullptr; }
+const Coeffs *second_instance(int ti, int tj) { return ti == 1 && tj == 1 ? nullptr : &HYBRID_B; }
+
+// one instance beside another sub-style: fix pair by the bare name, the pairs of the instance only
+TEST(Hybrid, OneInstanceByItsName)
+{
+  for (int dim : {2, 3}) {
+    Lammps L;
+    const auto bodies = two_type_cluster(L, dim);
+    L.cmds({"pair_style hybrid gran/hooke/cohesive zero 3.0",
+            HYBRID_A.pair_coeff("1 1 gran/hooke/cohesive"), "pair_coeff 1 2 zero",
+            "pair_coeff 2 2 zero", "compute pp all pair gran/hooke/cohesive",
+            "fix diss all pair 1 gran/hooke/cohesive dissipation 1",
+            "thermo_style custom step pe c_pp[4] c_pp[5]", "thermo 1"});
+    ASSERT_EQ(L.error_of("run 0 post no"), "");
+    const auto got = per_atom(L, "diss");
+    expect_shares(got, reference_shares(bodies, first_instance), std::to_string(dim) + "D");
+    const auto global = global_power(L);
+    EXPECT_NEAR(total(got)[0], global[0], 1e-12 * global[0]);
+    EXPECT_NEAR(total(got)[1], global[1], 1e-12 * global[1]);
+  }
+}
+
+// two instances of one style: gran/hooke/cohesive:1 and :2
+TEST(Hybrid, TwoInstancesByNumber)
+{
+  const int version = lammps_version();
+  for (int dim : {2, 3}) {
+    Lammps L;
+    const auto bodies = two_type_cluster(L, dim);
+    two_instances(L, "gran/hooke/cohesive", "gran/hooke/cohesive");
+    L.cmds({"compute pp1 all pair gran/hooke/cohesive 1", "compute pp2 all pair gran/hooke/cohesive 2",
+            "fix d1 all pair 1 gran/hooke/cohesive:1 dissipation 1",
+            "fix d2 all pair 1 gran/hooke/cohesive:2 dissipation 1",
+            "thermo_style custom step pe c_pp1[4] c_pp1[5] c_pp2[4] c_pp2[5]", "thermo 1"});
+    const std::string err = L.error_of("run 0 post no");
+    if (version <= VERSION_REFUSES) {
+      EXPECT_NE(err.find(NOT_FOUND), std::string::npos)
+          << "LAMMPS " << version << " was expected to refuse gran/hooke/cohesive:N (the manual "
+          << "says so), and said: '" << err << "'";
+      continue;
+    }
+    if (version < VERSION_TAKES && !err.empty())
+      GTEST_SKIP() << "LAMMPS " << version << " (not one the manual names) refuses it: " << err;
+    ASSERT_EQ(err, "") << "LAMMPS " << version;
+    const auto one = per_atom(L, "d1"), two = per_atom(L, "d2");
+    expect_shares(one, reference_shares(bodies, first_instance), std::to_string(dim) + "D, :1");
+    expect_shares(two, reference_shares(bodies, second_instance), std::to_string(dim) + "D, :2");
+    for (const auto &[id, mine] : {std::pair{"pp1", &one}, std::pair{"pp2", &two}}) {
+      const auto global = global_power_of(L, id);
+      EXPECT_NEAR(total(*mine)[0], global[0], 1e-12 * global[0]) << id;
+      EXPECT_NEAR(total(*mine)[1], global[1], 1e-12 * global[1]) << id;
+    }
+  }
+}
+
+// what every version gives for two instances: the global vector of each (compute pair ... N)
+TEST(Hybrid, TwoInstancesGlobalVectorByNumber)
+{
+  for (int dim : {2, 3}) {
+    Lammps L;
+    const auto bodies = two_type_cluster(L, dim);
+    two_instances(L, "gran/hooke/cohesive", "gran/hooke/cohesive");
+    L.cmds({"compute pp1 all pair gran/hooke/cohesive 1", "compute pp2 all pair gran/hooke/cohesive 2",
+            "thermo_style custom step pe c_pp1[4] c_pp1[5] c_pp2[4] c_pp2[5]", "thermo 1",
+            "run 0 post no"});
+    for (const auto &[id, of] : {std::pair{"pp1", &first_instance}, std::pair{"pp2", &second_instance}}) {
+      const Power want = total(reference_shares(bodies, of));
+      ASSERT_GT(want[0], 1.0) << id;
+      ASSERT_GT(want[1], 1.0) << id;
+      const auto global = global_power_of(L, id);
+      EXPECT_NEAR(global[0], want[0], 1e-12 * want[0]) << dim << "D " << id;
+      EXPECT_NEAR(global[1], want[1], 1e-12 * want[1]) << dim << "D " << id;
+    }
+  }
+}
+
+// two instances as the plain and the /omp style: each by its own name, in every version
+TEST(Hybrid, TwoInstancesPlainAndOmp)
+{
+  if (!has_omp_style()) GTEST_SKIP() << "no gran/hooke/cohesive/omp (LAMMPS without OPENMP)";
+  for (int dim : {2, 3})
+    for (int threads : {1, 2}) {
+      Lammps L;
+      L.cmd("package omp " + std::to_string(threads));    // before the box
+      const auto bodies = two_type_cluster(L, dim);
+      two_instances(L, "gran/hooke/cohesive", "gran/hooke/cohesive/omp");
+      L.cmds({"compute pp1 all pair gran/hooke/cohesive",
+              "compute pp2 all pair gran/hooke/cohesive/omp",
+              "fix d1 all pair 1 gran/hooke/cohesive dissipation 1",
+              "fix d2 all pair 1 gran/hooke/cohesive/omp dissipation 1",
+              "thermo_style custom step pe c_pp1[4] c_pp1[5] c_pp2[4] c_pp2[5]", "thermo 1"});
+      ASSERT_EQ(L.error_of("run 0 post no"), "");
+          const std::string what = std::to_string(dim) + "D, " + std::to_string(threads) + " threads";
+      const auto one = per_atom(L, "d1"), two = per_atom(L, "d2");
+      expect_shares(one, reference_shares(bodies, first_instance), what + ", plain");
+      expect_shares(two, reference_shares(bodies, second_instance), what + ", /omp");
+      for (const auto &[id, mine] : {std::pair{"pp1", &one}, std::pair{"pp2", &two}}) {
+        const auto global = global_power_of(L, id);
+        EXPECT_NEAR(total(*mine)[0], global[0], 1e-12 * global[0]) << what << " " << id;
+        EXPECT_NEAR(total(*mine)[1], global[1], 1e-12 * global[1]) << what << " " << id;
+      }
+    }
+}
+
+// with the suffix on (-sf omp, suffix omp) fix pair looks for NAME/omp first: the plain name
+// finds the /omp instance, and both fixes read the second instance, silently
+TEST(Hybrid, SuffixOmpTurnsThePlainNameToTheOmpInstance)
+{
+  if (!has_omp_style()) GTEST_SKIP() << "no gran/hooke/cohesive/omp (LAMMPS without OPENMP)";
+  Lammps L;
+  L.cmds({"package omp 1", "suffix omp"});
+  const auto bodies = two_type_cluster(L, 2);
+  two_instances(L, "gran/hooke/cohesive", "gran/hooke/cohesive/omp");
+  L.cmds({"fix d1 all pair 1 gran/hooke/cohesive dissipation 1",
+          "fix d2 all pair 1 gran/hooke/cohesive/omp dissipation 1", "run 0 post no"});
+  const auto one = per_atom(L, "d1"), two = per_atom(L, "d2");
+  const auto second = reference_shares(bodies, second_instance);
+  expect_shares(one, second, "the plain name under suffix omp");
+  expect_shares(two, second, "the /omp name");
+}
+
+// The manual's examples of two instances (the LAMMPS code blocks of
+// doc/pair_gran_hooke_cohesive.rst with "pair_style hybrid" and a fix pair) run on a cluster of
+// two types as the manual says: a block naming an instance by number is refused by 4 Feb 2025
+// with fix pair's message, a block with the /omp style needs OPENMP; every other runs, each
+// fix pair's per-atom sums are the global dissipation of its instance, and an atom variable of
+// the block (the total per atom) sums to the fixes' totals.
+std::vector<std::vector<std::string>> manual_hybrid_blocks()
+{
+  std::string here = __FILE__;
+  const std::string manual = here.substr(0, here.rfind('/')) + "/../doc/pair_gran_hooke_cohesive.rst";
+  std::istringstream text(read_file(manual));
+  EXPECT_FALSE(text.str().empty()) << "cannot read " << manual;
+  std::vector<std::vector<std::string>> blocks;
+  std::vector<std::string> block;
+  bool in_block = false;
+  std::string line;
+  auto flush = [&]() {
+    bool hybrid = false, fixpair = false;
+    for (const auto &l : block) {
+      hybrid = hybrid || l.rfind("pair_style hybrid", 0) == 0;
+      fixpair = fixpair || std::regex_search(l, std::regex("^fix \\S+ \\S+ pair "));
+    }
+    if (hybrid && fixpair) blocks.push_back(block);
+    block.clear();
+  };
+  while (std::getline(text, line)) {
+    if (line.rfind(".. code-block:: LAMMPS", 0) == 0) {
+      in_block = true;
+      continue;
+    }
+    if (!in_block) continue;
+    if (line.empty()) {
+      if (!block.empty()) {
+        flush();
+        in_block = false;
+      }
+      continue;
+    }
+    if (line.rfind("   ", 0) != 0) {
+      flush();
+      in_block = false;
+      continue;
+    }
+    block.push_back(line.substr(3));
+  }
+  if (in_block) flush();
+  return blocks;
+}
+
+TEST(Hybrid, TheManualsExamplesRunAsItSays)
+{
+  const auto blocks = manual_hybrid_blocks();
+  bool by_number = false, by_omp = false;
+  for (const auto &block : blocks)
+    for (const auto &l : block) {
+      by_number = by_number || std::regex_search(l, std::regex("^fix .* pair \\S+ gran/hooke/cohesive:[0-9]"));
+      by_omp = by_omp || std::regex_search(l, std::regex("^fix .* pair \\S+ gran/hooke/cohesive/omp "));
+    }
+  ASSERT_TRUE(by_number) << "the manual shows no fix pair of gran/hooke/cohesive:N under hybrid";
+  ASSERT_TRUE(by_omp) << "the manual shows no two instances as the plain and the /omp style";
+  const int version = lammps_version();
+  const bool omp = has_omp_style();
+  for (const auto &block : blocks) {
+    std::string shown;
+    for (const auto &l : block) shown += "\n  " + l;
+    SCOPED_TRACE("the manual's block:" + shown);
+    const bool numbered = std::regex_search(shown, std::regex("pair \\S+ gran/hooke/cohesive:[0-9]"));
+    if (shown.find("/omp") != std::string::npos && !omp) continue;    // needs OPENMP, as it says
+    Lammps L;
+    for (const auto &l : block) {    // package: before the box, as LAMMPS wants it
+      if (l.rfind("package ", 0) == 0) {
+        ASSERT_EQ(L.error_of(l), "") << "the line '" << l << "'";
+      }
+    }
+    two_type_cluster(L, 2);
+    // the fixes of the block, and a compute pair of the instance each reads
+    std::vector<std::pair<std::string, std::string>> fixes;    // fix id, compute id
+    std::string heat;
+    std::vector<std::string> computes;
+    const std::regex fix_re("^fix (\\S+) \\S+ pair \\S+ (gran/hooke/cohesive(/omp)?)(:([0-9]+))? dissipation 1");
+    const std::regex heat_re("^variable (\\S+) atom ");
+    for (const auto &l : block) {
+      std::smatch m;
+      if (std::regex_search(l, m, fix_re)) {
+        const std::string cid = "c_of_" + m[1].str();
+        computes.push_back("compute " + cid + " all pair " + m[2].str() + " " + m[5].str());
+        fixes.push_back({m[1].str(), cid});
+      } else if (std::regex_search(l, m, heat_re)) {
+        heat = m[1].str();
+      }
+    }
+    ASSERT_FALSE(fixes.empty());
+    std::string columns;
+    for (const auto &f : fixes) columns += " c_" + f.second + "[4] c_" + f.second + "[5]";
+    std::string error;
+    for (const auto &l : block) {
+      if (l.rfind("package ", 0) == 0) continue;
+      error = L.error_of(l);
+      ASSERT_EQ(error, "") << "the line '" << l << "'";
+    }
+    for (const auto &c : computes) L.cmd(c);
+    if (!heat.empty()) L.cmd("compute heatsum all reduce sum v_" + heat);
+    L.cmds({"thermo_style custom step pe" + columns + (heat.empty() ? "" : " c_heatsum"), "thermo 1"});
+    error = L.error_of("run 0 post no");
+    if (numbered && version <= VERSION_REFUSES) {
+      EXPECT_NE(error.find(NOT_FOUND), std::string::npos)
+          << "the manual says LAMMPS " << version << " refuses this with '" << NOT_FOUND
+          << "'; it said '" << error << "'";
+      continue;
+    }
+    if (numbered && version < VERSION_TAKES && !error.empty()) continue;    // a version between
+    ASSERT_EQ(error, "") << "LAMMPS " << version;
+    double all = 0.0;
+    for (const auto &[fix, compute] : fixes) {
+      const Power mine = total(per_atom(L, fix));
+      const auto global = global_power_of(L, compute);
+      EXPECT_GT(mine[2], 1.0) << fix;
+      EXPECT_NEAR(mine[0], global[0], 1e-12 * global[0]) << fix;
+      EXPECT_NEAR(mine[1], global[1], 1e-12 * global[1]) << fix;
+      EXPECT_NEAR(mine[2], mine[0] + mine[1], 1e-12 * mine[2]) << fix;
+      all += mine[2];
+    }
+    if (!heat.empty()) {
+      auto *c = L.lmp->modify->get_compute_by_id("heatsum");
+      EXPECT_NEAR(c->compute_scalar(), all, 1e-12 * all) << "the block's variable " << heat;
+    }
+  }
 }
 
 }    // namespace
