@@ -165,15 +165,23 @@ TEST(RestartLayout, UntaggedFilesOfTheFirstLayoutAreRead)
 /* ---------------------------------------------------------------------- */
 // the contact period checked again when kn changes and when particles arrive
 
+// the log of a run of two discs at dt 1e-3 whose keyword (of every type pair) fix adapt sets
+// to the equal-style formula on every step
+std::string adapted_log(const std::string &coeffs, const std::string &keyword,
+                        const std::string &formula, int steps)
+{
+  Lammps L;
+  two_discs(L);
+  L.cmds({"pair_coeff * * " + coeffs, "timestep 1e-3", "variable v equal " + formula,
+          "fix ad all adapt 1 pair gran/hooke/cohesive " + keyword + " * * v_v"});
+  return logged(L, keyword + "_ramp", {"run " + std::to_string(steps) + " post no"});
+}
+
 TEST(PeriodRechecked, FixAdaptRaisingKnWarnsOnceAtTheStepItCrosses)
 {
   // m_eff = 0.5, dt = 1e-3: dt exceeds 0.1 of 2 pi sqrt(0.5 / kn) once kn > 0.5 (2 pi / 0.01)^2
   // = 197392.1; kn = 1e4 (1 + step) rises past it between steps 18 and 19, and stays above
-  Lammps L;
-  two_discs(L);
-  L.cmds({"pair_coeff * * kn 1e4", "timestep 1e-3", "variable k equal 1e4*(1+step)",
-          "fix ad all adapt 1 pair gran/hooke/cohesive kn * * v_k"});
-  const std::string text = logged(L, "kn_ramp", {"run 40 post no"});
+  const std::string text = adapted_log("kn 1e4", "kn", "1e4*(1+step)", 40);
   EXPECT_EQ(count_of(text, "of the shortest contact period"), 1) << text;
   EXPECT_NE(text.find("(types 1 1, kn 200000, lightest mass 1) at step 19;"), std::string::npos) << text;
 }
@@ -181,12 +189,8 @@ TEST(PeriodRechecked, FixAdaptRaisingKnWarnsOnceAtTheStepItCrosses)
 TEST(PeriodRechecked, WarnsAgainAfterDroppingBelow)
 {
   // kn above the bound for steps 0..9, below for 10..19, above again from 20
-  Lammps L;
-  two_discs(L);
-  L.cmds({"pair_coeff * * kn 3e5", "timestep 1e-3",
-          "variable k equal (step<10||step>=20)*3e5+(step>=10&&step<20)*1e5",
-          "fix ad all adapt 1 pair gran/hooke/cohesive kn * * v_k"});
-  const std::string text = logged(L, "kn_twice", {"run 30 post no"});
+  const std::string text =
+      adapted_log("kn 3e5", "kn", "(step<10||step>=20)*3e5+(step>=10&&step<20)*1e5", 30);
   EXPECT_EQ(count_of(text, "of the shortest contact period"), 2) << text;
   EXPECT_NE(text.find("at step 20;"), std::string::npos) << text;
 }
@@ -194,11 +198,7 @@ TEST(PeriodRechecked, WarnsAgainAfterDroppingBelow)
 TEST(PeriodRechecked, RelaxationTimeOfAnAdaptedDashpot)
 {
   // m_eff / gamman = 0.5 / gamman < dt = 1e-3 once gamman > 500
-  Lammps L;
-  two_discs(L);
-  L.cmds({"pair_coeff * * kn 1e3 gamman 100", "timestep 1e-3", "variable g equal 100*(1+step)",
-          "fix ad all adapt 1 pair gran/hooke/cohesive gamman * * v_g"});
-  const std::string text = logged(L, "gamman_ramp", {"run 10 post no"});
+  const std::string text = adapted_log("kn 1e3 gamman 100", "gamman", "100*(1+step)", 10);
   EXPECT_EQ(count_of(text, "relaxation time m_eff/gamman"), 1) << text;
   EXPECT_NE(text.find("the dashpot is integrated unstably (step 5)"), std::string::npos) << text;
 }
