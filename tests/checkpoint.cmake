@@ -47,3 +47,9 @@ add_checkpoint_test(checkpoint_sweep_kill_group_np2 PLAIN ${checkpoint}/test_swe
 # run settles no more and takes the full load, as the settled run did)
 add_checkpoint_test(checkpoint_resume_poured PLAIN ${checkpoint}/test_checkpoint.py resume
   --var packing poured --var poly 0.1 --var settle 500 --var restartevery 200 --var steps 1000)
+# tools/sweep and a damaged restart file (4 kB in its middle overwritten, markers intact): a
+# finished sweep set back to its last chunk end; the newest file with a checksum that differs,
+# without a checksum (LAMMPS cannot read it: the resume fails, the older file is taken), both
+# damaged (step 0): every output and restart file byte for byte as the uninterrupted sweep
+add_checkpoint_test(checkpoint_sweep_damaged PLAIN ${checkpoint}/test_sweep_damaged.py)
+add_checkpoint_test(checkpoint_sweep_damaged_np2 PLAIN ${checkpoint}/test_sweep_damaged.py --np 2)

@@ -120,3 +120,8 @@ add_deck_test(scene_disorder_settle_not_at_rest ${shearcell} --var NT 9 --var ji
 set_tests_properties(scene_disorder_bad_jitter scene_disorder_bad_poly scene_disorder_bad_packing
   scene_disorder_bad_settle scene_disorder_pour_not_at_rest scene_disorder_settle_not_at_rest
   PROPERTIES LABELS "deck;scene")
+# tools/sweep keeps one sweep per folder (a second one refuses, naming the folder and the pid
+# holding it, or with --wait waits) and a run's settings with its folder (another steps, a
+# variable set or not, another deck: refused, naming the run, the setting and both values)
+add_test(NAME scene_sweep_folder COMMAND ${Python3_EXECUTABLE} ${scene}/test_sweep_folder.py -v)
+set_tests_properties(scene_sweep_folder PROPERTIES ENVIRONMENT "${test_env}" LABELS scene TIMEOUT 1800)

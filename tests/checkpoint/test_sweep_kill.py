@@ -30,6 +30,9 @@ from test_checkpoint import check, report  # noqa: E402
 # STEPS after its sweep was killed is a rank that outlived mpirun (as Open MPI's ranks did before
 # tools/lmp gave them a parent-death signal)
 STEPS = 60000
+# the outputs and restart files (and whatever goes with them, such as the decks' settings records
+# run.restart.N.settings: compared too)
+OUTPUTS = ("run.wall.dat", "run.layers.dat", "run.restart.1", "run.restart.2")
 
 
 def command(folder, np):
@@ -106,7 +109,7 @@ def main():
         for name in ("NT9", "NT10"):
             files = sorted(os.path.basename(p) for p in glob.glob(os.path.join(ref, name, "run.*")))
             check(files == sorted(os.path.basename(p) for p in glob.glob(os.path.join(killed, name, "run.*")))
-                  and len(files) == 4, f"{name}: the same files ({' '.join(files)})")
+                  and set(OUTPUTS) <= set(files), f"{name}: the same files ({' '.join(files)})")
             differ = [f for f in files if not filecmp.cmp(os.path.join(ref, name, f),
                                                            os.path.join(killed, name, f), shallow=False)]
             check(not differ, f"{name}: byte for byte as in the uninterrupted sweep"
