@@ -136,6 +136,12 @@ add_deck_test(deck_dissipation_np2 ${CMAKE_SOURCE_DIR}/examples/dissipation/in.d
   --var shearcell ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell --var NT 10 --var nrun 400
   --var dissevery 100 --var newton off --expect "per-atom dissipation sums to the global power"
   --expect-files dissipation.heat.dump 1 --same-as-np 1 --rtol 1e-8 --atol 1e-6)
+# heat snapshots where dump image is not to be had (dumpimage off stands for a LAMMPS without
+# GRAPHICS): one note, the run goes on, no PNG
+add_deck_test(deck_dissipation_snapshots_left_out ${CMAKE_SOURCE_DIR}/examples/dissipation/in.dissipation
+  --var shearcell ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell --var NT 6 --var nrun 200
+  --var dissevery 100 --var heatsnap 100 --var dumpimage off
+  --expect "NOTE: in.dissipation: heatsnap = 100: heat snapshots left out" --expect-files "*.png" 0)
 
 # each area of the project registers its own tests in a file of its own
 foreach(area scene checkpoint crosscheck stability bench install python peer slurm)
