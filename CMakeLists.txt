@@ -171,7 +171,8 @@ option(GRANCOH_OMP "Build pair_style gran/hooke/cohesive/omp (needs LAMMPS's OPE
 
 add_library(grancohesiveplugin MODULE
   src/grancohesiveplugin.cpp
-  src/pair_gran_hooke_cohesive.cpp)
+  src/pair_gran_hooke_cohesive.cpp
+  src/fix_wall_gran_cohesive.cpp)
 target_link_libraries(grancohesiveplugin PRIVATE lammps_headers)
 target_compile_options(grancohesiveplugin PRIVATE -Wall -Wextra)
 set_target_properties(grancohesiveplugin PROPERTIES PREFIX "" SUFFIX ".so")

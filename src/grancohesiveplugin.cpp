@@ -1,7 +1,8 @@
 /* ----------------------------------------------------------------------
    gran/hooke/cohesive plugin for LAMMPS: the entry point.
-   `plugin load grancohesiveplugin.so` registers pair_style gran/hooke/cohesive
-   and, where LAMMPS has the OPENMP package, gran/hooke/cohesive/omp.
+   `plugin load grancohesiveplugin.so` registers pair_style gran/hooke/cohesive,
+   where LAMMPS has the OPENMP package gran/hooke/cohesive/omp, and
+   fix wall/gran/cohesive.
 
    This software is distributed under the GNU General Public License,
    version 2 (see LICENSE).
@@ -10,6 +11,7 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "fix_wall_gran_cohesive.h"
 #include "pair_gran_hooke_cohesive.h"
 #if defined(GRANCOH_OMP)
 #include "pair_gran_hooke_cohesive_omp.h"
@@ -20,6 +22,11 @@ using namespace LAMMPS_NS;
 static Pair *gran_hooke_cohesive_creator(LAMMPS *lmp)
 {
   return new PairGranHookeCohesive(lmp);
+}
+
+static Fix *wall_gran_cohesive_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixWallGranCohesive(lmp, argc, argv);
 }
 
 #if defined(GRANCOH_OMP)
@@ -47,4 +54,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.creator.v1 = (lammpsplugin_factory1 *) &gran_hooke_cohesive_omp_creator;
   (*register_plugin)(&plugin, lmp);
 #endif
+  plugin.style = "fix";
+  plugin.name = "wall/gran/cohesive";
+  plugin.info = "walls with the cohesive granular contact (Matthey and Hansen 1998) v0.1";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &wall_gran_cohesive_creator;
+  (*register_plugin)(&plugin, lmp);
 }

@@ -114,6 +114,14 @@ add_test(NAME test_dissipation_np2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPR
 gtest_env(test_dissipation_np2 env)
 set_tests_properties(test_dissipation_np2 PROPERTIES ENVIRONMENT "${env}" LABELS unit)
 
+# fix wall/gran/cohesive: against fix wall/gran granular (skipped inside without GRANULAR), the
+# law by hand, bad input, restart; and on 2 ranks against one process
+add_lammps_gtest(test_wall)
+add_test(NAME test_wall_np2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2
+  $<TARGET_FILE:test_wall> --gtest_filter=Ranks.*)
+gtest_env(test_wall_np2 env)
+set_tests_properties(test_wall_np2 PROPERTIES ENVIRONMENT "${env}" LABELS unit)
+
 # deck-level tests: tools/lmp runs a deck, run_deck.py checks what it printed
 #   add_deck_test(<name> [NEEDS <package>]... <run_deck.py arguments>)
 function(add_deck_test name)
