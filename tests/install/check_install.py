@@ -24,7 +24,7 @@ from run_deck import compare, finish, run, scratch, thermo_rows  # noqa: E402
 
 PLUGIN = "grancohesiveplugin.so"
 LAYOUT = ("lib/lammps/plugins/" + PLUGIN, "share/doc/grancohesive/pair_gran_hooke_cohesive.rst",
-          "share/doc/grancohesive/README.md", "share/doc/grancohesive/examples/shearcell/in.shearcell")
+          "share/doc/grancohesive/fix_wall_gran_cohesive.rst", "share/doc/grancohesive/README.md", "share/doc/grancohesive/examples/shearcell/in.shearcell")
 
 
 def lammps(deck, np, env, workdir):
