@@ -574,9 +574,8 @@ void PairGranHookeCohesive::bind_kernels()
 
 int PairGranHookeCohesive::kernel_index() const
 {
-  const int newton = force->newton_pair ? 1 : 0;
-  if (dissipation_flag) return 8 + (special_on ? 2 : 0) + newton;
-  return (special_on ? 4 : 0) + (evflag ? 2 : 0) + newton;
+  return GranCohesive::kernel_entry(special_on ? 1 : 0, evflag ? 1 : 0, force->newton_pair ? 1 : 0,
+                                    dissipation_flag ? 1 : 0);
 }
 
 /* ---------------------------------------------------------------------- */

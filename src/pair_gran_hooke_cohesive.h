@@ -92,7 +92,7 @@ class PairGranHookeCohesive : public Pair {
 
   struct PlainSink;    // tallies energy and virial through Pair
   template <class Sink> using Kernel = void (PairGranHookeCohesive::*)(const Rows &, Sink &);
-  // kernel_index(): special*4 + evflag*2 + newton, and 8 + special*2 + newton on dissipation steps
+  // the kernel table's entries: GranCohesive::kernel_entry() (pair_gran_hooke_cohesive_kernel.h)
   static constexpr int NKERNELS = 12;
   Kernel<PlainSink> kernel[NKERNELS];    // for the active terms
   PairBatch *batch;                      // reused from step to step

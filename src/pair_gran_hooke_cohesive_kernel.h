@@ -524,7 +524,12 @@ void PairGranHookeCohesive::packed_rows(const Rows &rows)
    nothing and take the plain energy entries */
 
 namespace GranCohesive {
-  // the flags of kernel table entry k for the terms in use (kernel_index())
+  // the entry of the kernel table for a step's flags (kernel_index()), and the flags of entry
+  // k (kernel_row()): the one rule, checked below to map each way
+  constexpr int kernel_entry(int special, int evflag, int newton, int dissipation)
+  {
+    return dissipation ? 8 + special * 2 + newton : special * 4 + evflag * 2 + newton;
+  }
   constexpr int entry_evflag(int k)
   {
     return k >= 8 ? 1 : (k >> 1) & 1;
@@ -536,6 +541,12 @@ namespace GranCohesive {
   constexpr int entry_dissipation(int k, int terms)
   {
     return k >= 8 && (terms & 5) ? 1 : 0;    // only the dashpot (4) and friction (1) dissipate
+  }
+  constexpr bool entries_round_trip(int nkernels)
+  {
+    for (int k = 0; k < nkernels; k++)
+      if (kernel_entry(entry_special(k), entry_evflag(k), k & 1, k >= 8) != k) return false;
+    return true;
   }
 }    // namespace GranCohesive
 
@@ -560,6 +571,8 @@ void PairGranHookeCohesive::kernel_rows(Kernel<Sink> *table, int terms,
 
 template <class Sink> void PairGranHookeCohesive::kernel_table(Kernel<Sink> *table)
 {
+  static_assert(GranCohesive::entries_round_trip(NKERNELS),
+                "kernel_entry() and entry_*() give one table layout");
   const int terms = dashpot_on * 4 + attract_on * 2 + friction_on;
   if (domain->dimension == 2)
     kernel_rows<1>(table, terms, std::make_integer_sequence<int, 8>());
