@@ -46,8 +46,6 @@ constexpr double BIG = 1.0e300;
 constexpr int RESTART_TAG = 0x484f4347;    // "GCOH" in a little-endian file
 constexpr int RESTART_LAYOUT = 2;
 
-// dt above this fraction of the shortest contact period 2 pi sqrt(m_eff / kn) draws a warning
-constexpr double DT_WARN = 0.1;
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -73,7 +71,6 @@ PairGranHookeCohesive::PairGranHookeCohesive(LAMMPS *lmp) : Pair(lmp)
   overlap_warned = 0;
   sized = terms_stale = 0;
   natoms_checked = -1;
-  for (auto &w : dt_warned) w = 0;
   params = nullptr;
   dashpot_on = attract_on = friction_on = special_on = 0;
   for (auto &k : kernel) k = nullptr;
@@ -293,7 +290,7 @@ void PairGranHookeCohesive::init_style()
   if (atom->molecular != Atom::ATOMIC)
     for (int k = 1; k < 4; k++)
       if (force->special_lj[k] != 1.0) special_on = 1;
-  for (auto &w : dt_warned) w = 0;
+  dt_warnings.reset();
   update_terms();
   check_integrators();
 
@@ -504,35 +501,29 @@ void PairGranHookeCohesive::update_growth()
 
 void PairGranHookeCohesive::check_timestep()
 {
+  using namespace GranCohesive;
   if (comm->me != 0) return;
-  const double dt = update->dt, ftm2v = force->ftm2v;
+  const double dt = update->dt;
   const int ntypes = atom->ntypes;
   struct Worst {
     double ratio = 0.0, time = 0.0;    // dt over the shortest time, and that time
     int i = 0, j = 0;
   } worst[NDTCHECKS];
-  double **const rate[NDTCHECKS] = {coeffs[KN], coeffs[GAMMAN], coeffs[GAMMAS]};
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
       if (!handled[i] || !handled[j]) continue;
       if (minmass[i] >= BIG || minmass[j] >= BIG) continue;    // no atoms of this type
       const double meff = minmass[i] * minmass[j] / (minmass[i] + minmass[j]);
-      for (int c = 0; c < NDTCHECKS; c++) {
-        const double k = rate[c][i][j] * ftm2v;
-        if (!(k > 0.0)) continue;
-        const double t = c == DT_PERIOD ? 2.0 * MY_PI * sqrt(meff / k) : meff / k;
-        if (dt / t > worst[c].ratio) worst[c] = {dt / t, t, i, j};
-      }
+      double times[NDTCHECKS];
+      contact_times(meff, coeffs[KN][i][j], coeffs[GAMMAN][i][j], coeffs[GAMMAS][i][j],
+                    force->ftm2v, times);
+      for (int c = 0; c < NDTCHECKS; c++)
+        if (times[c] > 0.0 && dt / times[c] > worst[c].ratio)
+          worst[c] = {dt / times[c], times[c], i, j};
     }
 
-  auto crossed = [&](int c, double bound) {
-    const bool above = worst[c].ratio > bound;
-    const bool warn = above && !dt_warned[c];
-    dt_warned[c] = above;
-    return warn;
-  };
   const Worst &w = worst[DT_PERIOD];
-  if (crossed(DT_PERIOD, DT_WARN))
+  if (dt_warnings.crossed(DT_PERIOD, w.ratio))
     error->warning(
         FLERR,
         "Pair gran/hooke/cohesive: timestep {} is {:.3g} of the shortest contact "
@@ -543,7 +534,7 @@ void PairGranHookeCohesive::check_timestep()
   for (int c : {DT_GAMMAN, DT_GAMMAS}) {
     const Worst &r = worst[c];
     const bool dashpot = c == DT_GAMMAN;
-    if (crossed(c, 1.0))
+    if (dt_warnings.crossed(c, r.ratio))
       error->warning(FLERR,
                      "Pair gran/hooke/cohesive: timestep {} exceeds the relaxation time "
                      "m_eff/{} = {:.4g} of types {} {}: the {} is integrated unstably (step {})",

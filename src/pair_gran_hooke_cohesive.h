@@ -10,6 +10,7 @@
 #define LMP_PAIR_GRAN_HOOKE_COHESIVE_H
 
 #include "pair.h"
+#include "pair_gran_hooke_cohesive_checks.h"
 #include "pair_gran_hooke_cohesive_coeffs.h"
 
 #include <utility>
@@ -71,11 +72,7 @@ class PairGranHookeCohesive : public Pair {
   int sized;                // cutinit is this run's: fix adapt may not outgrow it
   int terms_stale;          // coefficients changed (fix adapt): choose terms and kernel anew
   bigint natoms_checked;    // atom count minmass was taken for: insertions take it anew
-
-  // timestep checks that warned: the contact period, the dashpot's and the shear friction's
-  // relaxation times; each warns when dt crosses its bound, not at every change above it
-  enum { DT_PERIOD, DT_GAMMAN, DT_GAMMAS, NDTCHECKS };
-  int dt_warned[NDTCHECKS];
+  GranCohesive::DtWarnings dt_warnings;    // which timestep checks are beyond their bound
 
   // a warning or error found on this rank, written by rank 0 at the next check point
   std::string pending_warning, pending_error;
