@@ -110,7 +110,7 @@ add_deck_test(scene_disorder_bad_packing ${shearcell} --var packing heap
 add_deck_test(scene_disorder_bad_settle ${shearcell} --var settle -1
   --expect-error "ERROR: in.shearcell: settle = -1: must be >= 0")
 # a pour that ends at poursteps with every disc in but not at rest says so (81 discs are in
-# after about 24000 steps and at rest after about 27000)
+# after about 24500 steps and at rest, restke 1e-4, after 37000)
 add_deck_test(scene_disorder_pour_not_at_rest ${shearcell} --var NT 9 --var packing poured
   --var poursteps 25000 --var steps 100
   --expect "WARNING: in.shearcell: packing poured: not at rest after poursteps = 25000 steps")
@@ -125,3 +125,15 @@ set_tests_properties(scene_disorder_bad_jitter scene_disorder_bad_poly scene_dis
 # variable set or not, another deck: refused, naming the run, the setting and both values)
 add_test(NAME scene_sweep_folder COMMAND ${Python3_EXECUTABLE} ${scene}/test_sweep_folder.py -v)
 set_tests_properties(scene_sweep_folder PROPERTIES ENVIRONMENT "${test_env}" LABELS scene TIMEOUT 1800)
+# the pour and the settle stop at rest (restke, doc/disorder.md): a poured cell of 729 discs, whose
+# settle of 20000 steps (the count poured cells settled for before) ends with the cell moving
+# (0.07 per disc): that settle warns, with the kinetic energy; the default cap settles it to rest
+# (42000 steps), stopping at the first check below restke, the kinetic energy it prints the mean
+# of the last 1000 steps' thermo; the pour likewise.  On NT 9 also: stopped at rest is the settle
+# of that many steps bit for bit (restke 0), restke 1e-2 stops no later, restke -1 an error.
+# 3D: 900 spheres (15 x 15 x 4), a settle of 10000 steps warns, the default reaches rest (23000).
+# About 6 s and 11 s of CPU on a quiet 2-core machine
+add_test(NAME scene_disorder_rest COMMAND ${Python3_EXECUTABLE} ${scene}/check_disorder.py rest)
+add_test(NAME scene_disorder_rest3d COMMAND ${Python3_EXECUTABLE} ${scene}/check_disorder.py rest --dim 3)
+set_tests_properties(scene_disorder_rest scene_disorder_rest3d
+  PROPERTIES ENVIRONMENT "${test_env}" LABELS scene TIMEOUT 1800)

@@ -234,7 +234,7 @@ def settings(args, top):
                ("toprot", 0, 1), ("ramp", 0.05, 0.1), ("seed", 4928459, 1234), ("vnoise", 0, 0.01),
                ("every", 10, 20), ("outevery", 100, 50), ("layerevery", 100, 50), ("jitter", 0, 0.1),
                ("poly", 0, 0.1), ("settle", 0, 100), ("wallfreeze", 0, 1), ("pourg", 100, 50),
-               ("poursteps", 500000, 1000)]
+               ("poursteps", 500000, 1000), ("restke", "1e-4", "1e-3")]
     for name, was, now in changed:
         refused(DECK2, cell, dict(resume, **{name: now}),
                 [f"ERROR: in.shearcell: resume = shearcell.restart.2: {name} = {was} in the restart file "
@@ -242,8 +242,8 @@ def settings(args, top):
                  "1 setting(s) of the cell differ"], f"{name} {was} -> {now}")
     refused(DECK2, cell, dict(resume, packing="poured"),
             ["packing = lattice in the restart file", "packing = poured in this run",
-             "settle = 0 in the restart file", "settle = 20000 in this run", "2 setting(s) of the cell differ"],
-            "packing lattice -> poured (which settles 20000 steps)")
+             "settle = 0 in the restart file", "settle = 500000 in this run", "2 setting(s) of the cell differ"],
+            "packing lattice -> poured (which settles, at most 500000 steps)")
     refused(DECK2, cell, dict(resume, NT=7, kn="1e6"),
             ["NT = 5 in the restart file", "NT = 7 in this run", "kn = 5e6 in the restart file",
              "kn = 1e6 in this run", "2 setting(s) of the cell differ"], "NT and kn changed at once")

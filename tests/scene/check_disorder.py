@@ -17,6 +17,13 @@ settle), checked on small cells.
       settling, no overlap warning; in 3D the turned cell has the lattice's wall plane and depth
   check_disorder.py poured-resume   a poured cell sheared in two chunks (restartevery) and resumed
       from the restart file of the first: no second pour, wall.dat as in the uninterrupted run
+  check_disorder.py rest [--dim 3]   the pour and the settle stop at rest (restke, doc/disorder.md):
+      a poured cell where a fixed settle ends with the cell moving (729 discs: the 20000 steps
+      poured cells settled for before; 900 spheres in 3D: 10000 steps): with that settle the
+      warning, the kinetic energy per disc at the end above restke; with the default cap it stops
+      at the first check below restke, later, and the kinetic energy it prints is the mean of the
+      thermo's over the last 1000 steps, below restke, the check before it above; the pour likewise.  In 2D also: a stopped settle is the settle of
+      that many steps (restke 0), bit for bit; a larger restke stops no later; restke < 0 an error
   check_disorder.py wallfreeze   a settled jittered cell with wallfreeze D: the wall gains
       exactly the mobile discs centred below D r, where they settled, and they stay there under
       shear; the same on 2 ranks (counts); a D that reaches the top layer, or D < 0, is an error;
@@ -29,6 +36,7 @@ that includes in.shearcell.
 import argparse
 import math
 import os
+import re
 import subprocess
 import sys
 
@@ -364,10 +372,130 @@ def resumes(cell):
     return finish(failures)
 
 
+RESTKE = 1e-4    # the deck's default restke
+
+
+def rest_report(out):
+    """What the deck printed about its pour and its settle: {'pour'|'settle': (at rest, steps,
+    kinetic energy per disc)}, and the warnings."""
+    found = {}
+    for line in out.splitlines():
+        m = re.match(r"in.shearcell: poured \d+ discs: at rest after (\d+) steps \(kinetic energy (\S+) per disc", line)
+        if m:
+            found["pour"] = (True, int(m[1]), float(m[2]))
+        m = re.match(r"in.shearcell: poured \d+ discs in (\d+) steps, kinetic energy (\S+) per disc", line)
+        if m:
+            found["pour"] = (False, int(m[1]), float(m[2]))
+        m = re.match(r"in.shearcell: settled under p = \S+: at rest after (\d+) steps \(kinetic energy (\S+) per mobile disc", line)
+        if m:
+            found["settle"] = (True, int(m[1]), float(m[2]))
+        m = re.match(r"in.shearcell: settled under p = \S+ for (\d+) steps, kinetic energy (\S+) per mobile disc", line)
+        if m:
+            found["settle"] = (False, int(m[1]), float(m[2]))
+    warnings = [l for l in out.splitlines() if l.startswith("WARNING: in.shearcell:")]
+    return found, warnings
+
+
+def ke_per_disc(out, column, what=None):
+    """{step: kinetic energy per disc} from the thermo rows that have the column (the pour's
+    v_kepourdisc, the settle's v_kedisc); what="Atoms": the atom counts of those rows."""
+    rows = {}
+    for header, values in lammps_run.thermo_rows(out):
+        if column in header:
+            rows[int(values[0])] = values[header.index(what or column)]
+    return rows
+
+
+def check_stop(failures, what, report, ke, atoms_at, cap, after):
+    """The stop of a pour or a settle: at rest at a check (a multiple of 1000) later than after
+    and before the cap; the printed kinetic energy is the mean of the 10 thermo values of its last
+    1000 steps and below restke, the window before it (when it was a check) was not."""
+    atrest, step, printed = report
+    check(failures, atrest and after < step < cap and step % 1000 == 0,
+          f"{what}: at rest after {step} steps (a check every 1000; after {after}, before the cap {cap})")
+    window = [ke.get(step - k) for k in range(0, 1000, 100)]
+    mean = sum(window) / 10 if None not in window else float("nan")
+    check(failures, printed < RESTKE and abs(mean - printed) <= 5e-3 * printed,
+          f"{what}: kinetic energy {printed:.3g} per disc printed, below restke {RESTKE:g}, the mean over "
+          f"its last 1000 steps (thermo: {mean:.4g})")
+    # the check before: its mean above restke (or, pouring, not every disc in yet: fewer atoms)
+    before = [ke.get(step - 1000 - k) for k in range(0, 1000, 100)]
+    if step - 1000 >= 1000 and None not in before:
+        filling = atoms_at.get(step - 1000, 0) < atoms_at.get(step, 0)
+        check(failures, sum(before) / 10 >= RESTKE or filling,
+              f"{what}: the check before, at step {step - 1000}, was not at rest (mean {sum(before) / 10:.3g}"
+              + (", not every disc in)" if filling else ")"))
+
+
+def rest(args):
+    failures = []
+    # a settle of `short` steps leaves these cells moving (kinetic energy per disc 0.07 at 729
+    # discs after 20000, the settle of poured cells before restke; 0.2 at 900 spheres after 10000)
+    if args.dim == 2:
+        cell, short = [("NT", 27), ("packing", "poured")], 20000
+    else:
+        cell, short = [("dim", 3), ("NT", 15), ("NZ", 4), ("packing", "poured")], 10000
+    # thermo every 100 steps: the 10 samples of each check's mean are thermo rows
+    common = cell + [("steps", 0), ("thermo", 100)]
+    with lammps_run.scratch() as work:
+        rc, shortout = run(work, common + [("settle", short)], name="short", wrap=False)
+        check(failures, rc == 0, f"settle {short}: the run ends")
+        rc2, full = run(work, common, name="full", wrap=False)
+        check(failures, rc2 == 0, "the default cap: the run ends")
+        small = {}
+        if args.dim == 2:
+            base = [("NT", 9), ("jitter", 0.1), ("steps", 0), ("thermo", 1000)]
+            for name, extra in (("stop", [("settle", 50000)]), ("loose", [("settle", 50000), ("restke", 1e-2)])):
+                small[name] = run(work, base + extra, name=name)
+            stop = rest_report(small["stop"][1])[0].get("settle", (False, 0, 0))
+            small["fixed"] = run(work, base + [("settle", stop[1]), ("restke", 0)], name="fixed")
+            small["bad"] = run(work, base + [("restke", -1)], name="bad", wrap=False)
+        if rc or rc2 or any(r[0] for k, r in small.items() if k != "bad"):
+            return finish(failures)
+        cells = {k: atoms(work, k)[0] for k in ("stop", "fixed")} if small else {}
+    s_found, s_warn = rest_report(shortout)
+    f_found, f_warn = rest_report(full)
+    print("\n".join(l for l in full.splitlines() if l.startswith("in.shearcell:")))
+    # settle `short`: the cap ends it, the cell still moving, and the deck says so
+    atrest, step, ke = s_found.get("settle", (None, 0, 0.0))
+    check(failures, atrest is False and step == short and ke >= RESTKE,
+          f"settle {short}: ends at the cap, kinetic energy {ke:.3g} per mobile disc, not below restke {RESTKE:g}")
+    check(failures, any(f"not at rest after settle = {short} steps" in w and "asked below restke = 1e-4" in w
+                        for w in s_warn), f"settle {short}: the warning, naming restke")
+    check(failures, ke_per_disc(shortout, "v_kedisc").get(short, 0) >= RESTKE,
+          f"settle {short}: the thermo's kinetic energy per disc at step {short} is above restke too")
+    # the default: the pour and the settle stop at rest, the settle later than `short`
+    check(failures, not f_warn, "the default cap: no warning" + (f" ({f_warn})" if f_warn else ""))
+    if "pour" in f_found:
+        check_stop(failures, "the pour", f_found["pour"], ke_per_disc(full, "v_kepourdisc"),
+                   ke_per_disc(full, "v_kepourdisc", "Atoms"), 500000, 0)
+    else:
+        check(failures, False, "the pour says it is at rest")
+    check(failures, s_found.get("pour") == f_found.get("pour"), "both runs pour the same cell")
+    if "settle" in f_found:
+        check_stop(failures, "the settle", f_found["settle"], ke_per_disc(full, "v_kedisc"),
+                   ke_per_disc(full, "v_kedisc", "Atoms"), 500000, short)
+    else:
+        check(failures, False, "the settle says it is at rest")
+    if args.dim == 2:
+        stop = rest_report(small["stop"][1])[0].get("settle", (False, 0, 0))
+        loose = rest_report(small["loose"][1])[0].get("settle", (False, 0, 0))
+        fixed = rest_report(small["fixed"][1])
+        check(failures, stop[0] and loose[0] and loose[1] <= stop[1],
+              f"NT 9 jittered: at rest after {stop[1]} steps with restke 1e-4, {loose[1]} with 1e-2")
+        check(failures, fixed[0].get("settle", (None,))[0] is False and fixed[0]["settle"][1] == stop[1]
+              and not fixed[1], f"restke 0, settle {stop[1]}: exactly that many steps, no warning")
+        check(failures, np.array_equal(by_position(cells["stop"]), by_position(cells["fixed"])),
+              "the settle stopped at rest is the settle of that many steps, bit for bit")
+        rc, out = small["bad"]
+        check(failures, rc != 0 and "restke = -1: must be >= 0" in out, "restke -1: an error")
+    return finish(failures)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("what", choices=("defaults", "jitter", "poly", "poured", "poured-resume", "wallfreeze",
-                                     "wallfreeze-resume"))
+                                     "wallfreeze-resume", "rest"))
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--dim", type=int, default=2)
     ap.add_argument("--poly", type=float, default=0.0)
@@ -375,7 +503,7 @@ def main():
     args = ap.parse_args()
     return {"defaults": defaults, "jitter": jitter, "poly": poly, "poured": poured,
             "poured-resume": poured_resume, "wallfreeze": wallfreeze,
-            "wallfreeze-resume": wallfreeze_resume}[args.what](args)
+            "wallfreeze-resume": wallfreeze_resume, "rest": rest}[args.what](args)
 
 
 if __name__ == "__main__":
