@@ -172,7 +172,8 @@ option(GRANCOH_OMP "Build pair_style gran/hooke/cohesive/omp (needs LAMMPS's OPE
 add_library(grancohesiveplugin MODULE
   src/grancohesiveplugin.cpp
   src/pair_gran_hooke_cohesive.cpp
-  src/fix_wall_gran_cohesive.cpp)
+  src/fix_wall_gran_cohesive.cpp
+  src/fix_wall_gran_cohesive_region.cpp)
 target_link_libraries(grancohesiveplugin PRIVATE lammps_headers)
 target_compile_options(grancohesiveplugin PRIVATE -Wall -Wextra)
 set_target_properties(grancohesiveplugin PROPERTIES PREFIX "" SUFFIX ".so")
@@ -195,7 +196,7 @@ include(GNUInstallDirs)
 set(GRANCOH_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/lammps/plugins" CACHE STRING
   "where `cmake --install` puts the plugin, relative to the prefix")
 install(TARGETS grancohesiveplugin LIBRARY DESTINATION ${GRANCOH_PLUGIN_INSTALL_DIR})
-install(FILES doc/pair_gran_hooke_cohesive.rst doc/fix_wall_gran_cohesive.rst README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES doc/pair_gran_hooke_cohesive.rst doc/fix_wall_gran_cohesive.rst doc/fix_wall_gran_cohesive_region.rst README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples USE_SOURCE_PERMISSIONS
   PATTERN __pycache__ EXCLUDE)
 # examples/python/shearcell.py imports it from ../../tools

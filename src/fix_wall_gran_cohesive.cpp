@@ -50,58 +50,18 @@ static const char *const AXES = "xyz";
 /* ---------------------------------------------------------------------- */
 
 FixWallGranCohesive::FixWallGranCohesive(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), wallstyle(-1), lo(-BIG), hi(BIG), cylradius(0.0), wiggle(0), wshear(0),
-    axis(0), amplitude(0.0), period(0.0), wiggle_omega(0.0), vshear(0.0), time_origin(0), dt(0.0),
-    nlevels_respa(0), dashpot_on(0), friction_on(0), reduced(0), dt_warned{0, 0, 0}
+    FixWallGranCohesive(lmp, narg, arg, Derived{})
 {
-  using namespace GranCohesive;
-  const std::string me = "Fix wall/gran/cohesive";
-  if (!atom->radius_flag) error->all(FLERR, "{} requires atom attribute radius", me);
-
-  // a number given for `what` (keyword and value named when it is not one)
-  auto number = [&](const std::string &what, int iarg) {
-    if (iarg >= narg) error->all(FLERR, "{}: {} needs a value", me, what);
-    if (!utils::is_double(arg[iarg]))
-      error->all(FLERR, "{}: {} value {} is not a number", me, what, arg[iarg]);
-    return utils::numeric(FLERR, arg[iarg], false, lmp);
+  const std::string me = name();
+  auto number = [&](const std::string &what, int i) {
+    return number_of(what, narg, arg, i);
   };
   auto is_wallstyle = [](const char *word) {
     return strcmp(word, "xplane") == 0 || strcmp(word, "yplane") == 0 ||
         strcmp(word, "zplane") == 0 || strcmp(word, "zcylinder") == 0;
   };
-
-  // the coefficients, in any order, through the table of the pair style
-  double value[NCOEFFS] = {0.0};
-  bool given[NCOEFFS] = {false};
-  int iarg = 3;
-  while (iarg < narg && !is_wallstyle(arg[iarg])) {
-    const int k = coefficient_index(arg[iarg]);
-    if (k < 0)
-      error->all(FLERR,
-                 "{}: unknown keyword {} (expected kn, gamman, range, gammas or mu, then a "
-                 "wallstyle xplane, yplane, zplane or zcylinder)",
-                 me, arg[iarg]);
-    if (given[k]) error->all(FLERR, "{}: keyword {} given twice", me, arg[iarg]);
-    value[k] = number(arg[iarg], iarg + 1);
-    const char *bound = bound_broken(k, value[k]);
-    if (*bound) error->all(FLERR, "{}: {} must be {}, got {}", me, arg[iarg], bound, arg[iarg + 1]);
-    given[k] = true;
-    iarg += 2;
-  }
-  for (int k = 0; k < NCOEFFS; k++)    // the coefficients that must be > 0 must be given
-    if (COEFFICIENTS[k].positive && !given[k])
-      error->all(FLERR, "{}: requires keyword {}", me, COEFFICIENTS[k].keyword);
-  for (int k = 0; k < NCOEFFS; k++) param.*(COEFFICIENTS[k].member) = value[k];
-  dashpot_on = param.gamman > 0.0;
-  friction_on = param.gammas > 0.0 && param.mu > 0.0;
-  if ((param.gammas > 0.0) != (param.mu > 0.0) && comm->me == 0)
-    error->warning(FLERR,
-                   "{}: shear friction needs both gammas and mu; with gammas {} and mu {} "
-                   "the wall has none",
-                   me, param.gammas, param.mu);
-  if (friction_on && (!atom->omega_flag || !atom->torque_flag))
-    error->all(FLERR,
-               "{}: shear friction (gammas and mu) requires atom attributes omega and torque", me);
+  int iarg = parse_coefficients(narg, arg, 3, is_wallstyle,
+                                "then a wallstyle xplane, yplane, zplane or zcylinder");
 
   // the wall
   const int dim = domain->dimension;
@@ -166,7 +126,7 @@ FixWallGranCohesive::FixWallGranCohesive(LAMMPS *lmp, int narg, char **arg) :
     } else if (word == "contacts") {
       peratom_flag = 1;
       iarg += 1;
-    } else if (coefficient_index(word) >= 0) {
+    } else if (GranCohesive::coefficient_index(word) >= 0) {
       error->all(FLERR, "{}: coefficient {} must come before the wallstyle {}", me, word,
                  style_word);
     } else if (is_wallstyle(word.c_str())) {
@@ -184,7 +144,86 @@ FixWallGranCohesive::FixWallGranCohesive(LAMMPS *lmp, int narg, char **arg) :
                AXES[axis], style_word);
   if (wiggle) wiggle_omega = 2.0 * MathConst::MY_PI / period;
 
-  // outputs
+  set_outputs();
+}
+
+/* ----------------------------------------------------------------------
+   the checks of the atom style, for every style of this family
+------------------------------------------------------------------------- */
+
+FixWallGranCohesive::FixWallGranCohesive(LAMMPS *lmp, int narg, char **arg, Derived) :
+    Fix(lmp, narg, arg), wallstyle(-1), lo(-BIG), hi(BIG), cylradius(0.0), wiggle(0), wshear(0),
+    axis(0), amplitude(0.0), period(0.0), wiggle_omega(0.0), vshear(0.0), time_origin(0), dt(0.0),
+    nlevels_respa(0), dashpot_on(0), friction_on(0), reduced(0), dt_warned{0, 0, 0},
+    grow_callback(0)
+{
+  if (!atom->radius_flag) error->all(FLERR, "{} requires atom attribute radius", name());
+}
+
+std::string FixWallGranCohesive::name() const
+{
+  return std::string("Fix ") + style;
+}
+
+/* ----------------------------------------------------------------------
+   a number given for `what` at arg[iarg] (keyword and value named when it is not one)
+------------------------------------------------------------------------- */
+
+double FixWallGranCohesive::number_of(const std::string &what, int narg, char **arg, int iarg)
+{
+  if (iarg >= narg) error->all(FLERR, "{}: {} needs a value", name(), what);
+  if (!utils::is_double(arg[iarg]))
+    error->all(FLERR, "{}: {} value {} is not a number", name(), what, arg[iarg]);
+  return utils::numeric(FLERR, arg[iarg], false, lmp);
+}
+
+/* ----------------------------------------------------------------------
+   the coefficients from arg[iarg] on, in any order, through the table of the
+   pair style, up to the word `stop` accepts; returns the index of that word
+------------------------------------------------------------------------- */
+
+int FixWallGranCohesive::parse_coefficients(int narg, char **arg, int iarg,
+                                            bool (*stop)(const char *), const char *then)
+{
+  using namespace GranCohesive;
+  const std::string me = name();
+  double value[NCOEFFS] = {0.0};
+  bool given[NCOEFFS] = {false};
+  while (iarg < narg && !stop(arg[iarg])) {
+    const int k = coefficient_index(arg[iarg]);
+    if (k < 0)
+      error->all(FLERR, "{}: unknown keyword {} (expected kn, gamman, range, gammas or mu, {})", me,
+                 arg[iarg], then);
+    if (given[k]) error->all(FLERR, "{}: keyword {} given twice", me, arg[iarg]);
+    value[k] = number_of(arg[iarg], narg, arg, iarg + 1);
+    const char *bound = bound_broken(k, value[k]);
+    if (*bound) error->all(FLERR, "{}: {} must be {}, got {}", me, arg[iarg], bound, arg[iarg + 1]);
+    given[k] = true;
+    iarg += 2;
+  }
+  for (int k = 0; k < NCOEFFS; k++)    // the coefficients that must be > 0 must be given
+    if (COEFFICIENTS[k].positive && !given[k])
+      error->all(FLERR, "{}: requires keyword {}", me, COEFFICIENTS[k].keyword);
+  for (int k = 0; k < NCOEFFS; k++) param.*(COEFFICIENTS[k].member) = value[k];
+  dashpot_on = param.gamman > 0.0;
+  friction_on = param.gammas > 0.0 && param.mu > 0.0;
+  if ((param.gammas > 0.0) != (param.mu > 0.0) && comm->me == 0)
+    error->warning(FLERR,
+                   "{}: shear friction needs both gammas and mu; with gammas {} and mu {} "
+                   "the wall has none",
+                   me, param.gammas, param.mu);
+  if (friction_on && (!atom->omega_flag || !atom->torque_flag))
+    error->all(FLERR,
+               "{}: shear friction (gammas and mu) requires atom attributes omega and torque", me);
+  return iarg;
+}
+
+/* ----------------------------------------------------------------------
+   the global and per-atom outputs, once the arguments are parsed
+------------------------------------------------------------------------- */
+
+void FixWallGranCohesive::set_outputs()
+{
   scalar_flag = 1;
   vector_flag = 1;
   size_vector = NSTATS;
@@ -203,6 +242,7 @@ FixWallGranCohesive::FixWallGranCohesive(LAMMPS *lmp, int narg, char **arg) :
     create_attribute = 1;
     FixWallGranCohesive::grow_arrays(atom->nmax);
     atom->add_callback(Atom::GROW);
+    grow_callback = 1;
     clear_contacts();
   }
 
@@ -214,10 +254,9 @@ FixWallGranCohesive::FixWallGranCohesive(LAMMPS *lmp, int narg, char **arg) :
 FixWallGranCohesive::~FixWallGranCohesive()
 {
   if (copymode) return;
-  if (peratom_flag) {
-    atom->delete_callback(id, Atom::GROW);
-    memory->destroy(array_atom);
-  }
+  // (a constructor stopped by an error before set_outputs() registered nothing)
+  if (grow_callback) atom->delete_callback(id, Atom::GROW);
+  memory->destroy(array_atom);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -268,18 +307,18 @@ void FixWallGranCohesive::check_timestep()
   };
   if (crossed(step > DT_WARN * period, dt_warned[0]))
     error->warning(FLERR,
-                   "Fix wall/gran/cohesive {}: timestep {} is {:.3g} of the wall contact's period "
+                   "{} {}: timestep {} is {:.3g} of the wall contact's period "
                    "{:.4g} (kn {}, lightest mass {}); keep it below {} of the period for accuracy",
-                   id, step, step / period, period, param.kn, lightest, DT_WARN);
+                   name(), id, step, step / period, period, param.kn, lightest, DT_WARN);
   const double rates[2] = {dashpot_on ? param.gamman : 0.0, friction_on ? param.gammas : 0.0};
   const char *names[2] = {"gamman", "gammas"}, *terms[2] = {"dashpot", "shear friction"};
   for (int k = 0; k < 2; k++) {
     const double relax = rates[k] > 0.0 ? lightest / (rates[k] * ftm2v) : BIG;
     if (crossed(step > relax, dt_warned[1 + k]))
       error->warning(FLERR,
-                     "Fix wall/gran/cohesive {}: timestep {} exceeds the relaxation time m/{} = "
+                     "{} {}: timestep {} exceeds the relaxation time m/{} = "
                      "{:.4g} of the lightest atom (mass {}): the wall's {} is integrated unstably",
-                     id, step, names[k], relax, lightest, terms[k]);
+                     name(), id, step, names[k], relax, lightest, terms[k]);
   }
 }
 
@@ -349,16 +388,10 @@ void FixWallGranCohesive::post_force(int /*vflag*/)
 template <int DASHPOT, int FRICTION, int PLANAR>
 void FixWallGranCohesive::walls(double wlo, double whi, const double vwall[3])
 {
-  using namespace GranCohesive;
   double **x = atom->x;
-  double **f = atom->f;
-  double **torque = atom->torque;
   const double *radius = atom->radius;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  const auto *v = (const Vec3 *) (atom->v ? atom->v[0] : nullptr);
-  const auto *omega = (const Vec3 *) (atom->omega ? atom->omega[0] : nullptr);
-  const LaneCoeffs<S> c{{param.kn}, {param.gamman}, {param.gammas}, {param.mu}};
   const double range = param.range;
   const int spin = wshear && wallstyle == ZCYLINDER && axis != 2;
 
@@ -399,54 +432,84 @@ void FixWallGranCohesive::walls(double wlo, double whi, const double vwall[3])
                  "Fix wall/gran/cohesive: atom {} has its centre on the wall at step {}: no "
                  "normal",
                  atom->tag[i], update->ntimestep);
+    contact<DASHPOT, FRICTION, PLANAR>(i, del, rsq, vw);
+  }
+}
 
-    // the wall is partner j: radius 0, velocity vw, no spin
-    const Vec3 vpair[2] = {v ? v[i] : Vec3{0.0, 0.0, 0.0}, {vw[0], vw[1], vw[2]}};
-    const Vec3 wpair[2] = {omega ? omega[i] : Vec3{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
-    const int ia = 0, ja = 1;
-    const S d[3] = {{del[0]}, {del[1]}, {del[2]}}, ri{radi}, rj{0.0};
-    S dv[3], w[3];
-    motion<S, DASHPOT, FRICTION, PLANAR>(vpair, wpair, &ia, &ja, ri, rj, dv, w);
-    const Contact<S, DASHPOT, FRICTION, PLANAR> ct(d, {rsq}, ri, rj, c, dv, w);
-    const double gap = ct.gap.m;
-    const double fw[3] = {ct.f[0].m, ct.f[1].m, PLANAR ? 0.0 : ct.f[2].m};
+/* ----------------------------------------------------------------------
+   one contact of atom i with a wall point at x_i - del, moving at vwall:
+   the wall is partner j with radius 0, velocity vwall and no spin
+------------------------------------------------------------------------- */
 
-    f[i][0] += fw[0];
-    f[i][1] += fw[1];
-    if (!PLANAR) f[i][2] += fw[2];
-    if (FRICTION) {
-      if (!PLANAR) {
-        torque[i][0] -= ct.ti[0].m;
-        torque[i][1] -= ct.ti[1].m;
-      }
-      torque[i][2] -= ct.ti[2].m;
+template <int DASHPOT, int FRICTION, int PLANAR>
+void FixWallGranCohesive::contact(int i, const double del[3], double rsq, const double vwall[3])
+{
+  using namespace GranCohesive;
+  double **x = atom->x;
+  double **f = atom->f;
+  double **torque = atom->torque;
+  const auto *v = (const Vec3 *) (atom->v ? atom->v[0] : nullptr);
+  const auto *omega = (const Vec3 *) (atom->omega ? atom->omega[0] : nullptr);
+  const LaneCoeffs<S> c{{param.kn}, {param.gamman}, {param.gammas}, {param.mu}};
+  const double range = param.range, radi = atom->radius[i];
+
+  const Vec3 vpair[2] = {v ? v[i] : Vec3{0.0, 0.0, 0.0}, {vwall[0], vwall[1], vwall[2]}};
+  const Vec3 wpair[2] = {omega ? omega[i] : Vec3{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+  const int ia = 0, ja = 1;
+  const S d[3] = {{del[0]}, {del[1]}, {del[2]}}, ri{radi}, rj{0.0};
+  S dv[3], w[3];
+  motion<S, DASHPOT, FRICTION, PLANAR>(vpair, wpair, &ia, &ja, ri, rj, dv, w);
+  const Contact<S, DASHPOT, FRICTION, PLANAR> ct(d, {rsq}, ri, rj, c, dv, w);
+  const double gap = ct.gap.m;
+  const double fw[3] = {ct.f[0].m, ct.f[1].m, PLANAR ? 0.0 : ct.f[2].m};
+
+  f[i][0] += fw[0];
+  f[i][1] += fw[1];
+  if (!PLANAR) f[i][2] += fw[2];
+  if (FRICTION) {
+    if (!PLANAR) {
+      torque[i][0] -= ct.ti[0].m;
+      torque[i][1] -= ct.ti[1].m;
     }
+    torque[i][2] -= ct.ti[2].m;
+  }
 
-    stats[FX] -= fw[0];
-    stats[FY] -= fw[1];
-    stats[FZ] -= fw[2];
-    stats[ENERGY] += 0.5 * param.kn * (gap * gap - range * range);
-    if (DASHPOT) stats[PDASHPOT] += ct.pdash.m;
-    if (FRICTION) stats[PFRICTION] += ct.pfric.m;
-    stats[NCONTACT] += 1.0;
-    if (gap > 0.0) stats[NATTRACT] += 1.0;
+  stats[FX] -= fw[0];
+  stats[FY] -= fw[1];
+  stats[FZ] -= fw[2];
+  stats[ENERGY] += 0.5 * param.kn * (gap * gap - range * range);
+  if (DASHPOT) stats[PDASHPOT] += ct.pdash.m;
+  if (FRICTION) stats[PFRICTION] += ct.pfric.m;
+  stats[NCONTACT] += 1.0;
+  if (gap > 0.0) stats[NATTRACT] += 1.0;
 
-    if (peratom_flag) {
-      double *out = array_atom[i];
-      out[CTOUCH] = 1.0;
-      out[CFX] = fw[0];
-      out[CFY] = fw[1];
-      out[CFZ] = fw[2];
+  if (peratom_flag) {    // summed over the atom's contacts; point and gap of the nearest
+    double *out = array_atom[i];
+    if (out[CTOUCH] == 0.0 || gap < out[CGAP]) {
       out[CPX] = x[i][0] - del[0];
       out[CPY] = x[i][1] - del[1];
       out[CPZ] = x[i][2] - del[2];
-      out[CRADIUS] = radi;
       out[CGAP] = gap;
-      out[CPDASH] = DASHPOT ? ct.pdash.m : 0.0;
-      out[CPFRIC] = FRICTION ? ct.pfric.m : 0.0;
     }
+    out[CTOUCH] += 1.0;
+    out[CFX] += fw[0];
+    out[CFY] += fw[1];
+    out[CFZ] += fw[2];
+    out[CRADIUS] = radi;
+    if (DASHPOT) out[CPDASH] += ct.pdash.m;
+    if (FRICTION) out[CPFRIC] += ct.pfric.m;
   }
 }
+
+// the contacts the derived styles use (defined here, with the law)
+template void FixWallGranCohesive::contact<0, 0, 0>(int, const double *, double, const double *);
+template void FixWallGranCohesive::contact<0, 0, 1>(int, const double *, double, const double *);
+template void FixWallGranCohesive::contact<0, 1, 0>(int, const double *, double, const double *);
+template void FixWallGranCohesive::contact<0, 1, 1>(int, const double *, double, const double *);
+template void FixWallGranCohesive::contact<1, 0, 0>(int, const double *, double, const double *);
+template void FixWallGranCohesive::contact<1, 0, 1>(int, const double *, double, const double *);
+template void FixWallGranCohesive::contact<1, 1, 0>(int, const double *, double, const double *);
+template void FixWallGranCohesive::contact<1, 1, 1>(int, const double *, double, const double *);
 
 /* ---------------------------------------------------------------------- */
 

@@ -2,7 +2,8 @@
    gran/hooke/cohesive plugin for LAMMPS: fix wall/gran/cohesive, flat and
    cylindrical walls that meet the particles with the contact law of
    pair_style gran/hooke/cohesive (pair_gran_hooke_cohesive_law.h), the wall
-   being a partner of radius 0 and infinite mass.
+   being a partner of radius 0 and infinite mass.  The contact with a wall
+   point (contact()) is shared with fix wall/gran/cohesive/region.
    Manual: doc/fix_wall_gran_cohesive.rst.
 
    This software is distributed under the GNU General Public License,
@@ -13,6 +14,8 @@
 #define LMP_FIX_WALL_GRAN_COHESIVE_H
 
 #include "fix.h"
+
+#include <string>
 
 #include "pair_gran_hooke_cohesive_lanes.h"
 
@@ -47,6 +50,21 @@ class FixWallGranCohesive : public Fix {
   enum { CTOUCH, CFX, CFY, CFZ, CPX, CPY, CPZ, CRADIUS, CGAP, CPDASH, CPFRIC, NCOLS };
 
  protected:
+  // for a derived style: only the checks of the atom style; the style then parses with
+  // parse_coefficients() and its own arguments, and ends with set_outputs()
+  struct Derived {};
+  FixWallGranCohesive(class LAMMPS *, int, char **, Derived);
+  std::string name() const;    // "Fix <style>", for messages
+  double number_of(const std::string &what, int narg, char **arg, int iarg);
+  int parse_coefficients(int narg, char **arg, int iarg, bool (*stop)(const char *),
+                         const char *then);
+  void set_outputs();
+  // the contact of atom i with the wall point at x_i - del (rsq: |del|^2, gap < range
+  // checked by the caller), moving at vwall: forces, torques, the global vector and the
+  // per-atom contacts (summed over the contacts of an atom; point and gap of the nearest)
+  template <int DASHPOT, int FRICTION, int PLANAR>
+  void contact(int i, const double del[3], double rsq, const double vwall[3]);
+
   enum { XPLANE = 0, YPLANE = 1, ZPLANE = 2, ZCYLINDER = 3 };
   int wallstyle;
   double lo, hi, cylradius;
@@ -60,8 +78,9 @@ class FixWallGranCohesive : public Fix {
   int dashpot_on, friction_on;
 
   double stats[NSTATS], stats_all[NSTATS];
-  int reduced;         // stats_all is the sum of this step's stats over the ranks
-  int dt_warned[3];    // the timestep is beyond the period, dashpot, friction bound
+  int reduced;          // stats_all is the sum of this step's stats over the ranks
+  int dt_warned[3];     // the timestep is beyond the period, dashpot, friction bound
+  int grow_callback;    // the per-atom array is registered with Atom
 
   template <int DASHPOT, int FRICTION, int PLANAR>
   void walls(double wlo, double whi, const double vwall[3]);

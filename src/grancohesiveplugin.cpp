@@ -2,7 +2,7 @@
    gran/hooke/cohesive plugin for LAMMPS: the entry point.
    `plugin load grancohesiveplugin.so` registers pair_style gran/hooke/cohesive,
    where LAMMPS has the OPENMP package gran/hooke/cohesive/omp, and
-   fix wall/gran/cohesive.
+   fix wall/gran/cohesive and fix wall/gran/cohesive/region.
 
    This software is distributed under the GNU General Public License,
    version 2 (see LICENSE).
@@ -12,6 +12,7 @@
 #include "version.h"
 
 #include "fix_wall_gran_cohesive.h"
+#include "fix_wall_gran_cohesive_region.h"
 #include "pair_gran_hooke_cohesive.h"
 #if defined(GRANCOH_OMP)
 #include "pair_gran_hooke_cohesive_omp.h"
@@ -27,6 +28,11 @@ static Pair *gran_hooke_cohesive_creator(LAMMPS *lmp)
 static Fix *wall_gran_cohesive_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixWallGranCohesive(lmp, argc, argv);
+}
+
+static Fix *wall_gran_cohesive_region_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixWallGranCohesiveRegion(lmp, argc, argv);
 }
 
 #if defined(GRANCOH_OMP)
@@ -58,5 +64,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "wall/gran/cohesive";
   plugin.info = "walls with the cohesive granular contact (Matthey and Hansen 1998) v0.1";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &wall_gran_cohesive_creator;
+  (*register_plugin)(&plugin, lmp);
+  plugin.name = "wall/gran/cohesive/region";
+  plugin.info = "region walls with the cohesive granular contact (Matthey and Hansen 1998) v0.1";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &wall_gran_cohesive_region_creator;
   (*register_plugin)(&plugin, lmp);
 }

@@ -121,6 +121,14 @@ add_test(NAME test_wall_np2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG
   $<TARGET_FILE:test_wall> --gtest_filter=Ranks.*)
 gtest_env(test_wall_np2 env)
 set_tests_properties(test_wall_np2 PROPERTIES ENVIRONMENT "${env}" LABELS unit)
+# fix wall/gran/cohesive/region: against fix wall/gran/region granular (skipped inside without
+# GRANULAR), the attraction by hand (faces, edges, corners, moving and rotating regions), bad
+# input, restart; and on 2 ranks against one process
+add_lammps_gtest(test_wall_region)
+add_test(NAME test_wall_region_np2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2
+  $<TARGET_FILE:test_wall_region> --gtest_filter=Ranks.*)
+gtest_env(test_wall_region_np2 env)
+set_tests_properties(test_wall_region_np2 PROPERTIES ENVIRONMENT "${env}" LABELS unit)
 
 # deck-level tests: tools/lmp runs a deck, run_deck.py checks what it printed
 #   add_deck_test(<name> [NEEDS <package>]... <run_deck.py arguments>)
