@@ -41,10 +41,6 @@ static constexpr double BIG = 1.0e20;    // a NULL plane, as in fix wall/gran
 static constexpr double RESTART_TAG = 0x57474353;    // "WGCS"
 static constexpr double RESTART_LAYOUT = 1;
 static constexpr int RESTART_SIZE = 3;
-// dt above this fraction of the wall contact's period 2 pi sqrt(m / kn) draws a warning (as
-// the pair style's)
-static constexpr double DT_WARN = 0.1;
-
 static const char *const AXES = "xyz";
 
 /* ---------------------------------------------------------------------- */
@@ -154,8 +150,7 @@ FixWallGranCohesive::FixWallGranCohesive(LAMMPS *lmp, int narg, char **arg) :
 FixWallGranCohesive::FixWallGranCohesive(LAMMPS *lmp, int narg, char **arg, Derived) :
     Fix(lmp, narg, arg), wallstyle(-1), lo(-BIG), hi(BIG), cylradius(0.0), wiggle(0), wshear(0),
     axis(0), amplitude(0.0), period(0.0), wiggle_omega(0.0), vshear(0.0), time_origin(0), dt(0.0),
-    nlevels_respa(0), dashpot_on(0), friction_on(0), reduced(0), dt_warned{0, 0, 0},
-    grow_callback(0)
+    nlevels_respa(0), dashpot_on(0), friction_on(0), reduced(0), grow_callback(0)
 {
   if (!atom->radius_flag) error->all(FLERR, "{} requires atom attribute radius", name());
 }
@@ -290,6 +285,7 @@ void FixWallGranCohesive::init()
 
 void FixWallGranCohesive::check_timestep()
 {
+  using namespace GranCohesive;
   double mass = BIG;
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++)
@@ -298,27 +294,24 @@ void FixWallGranCohesive::check_timestep()
   double lightest = BIG;
   MPI_Allreduce(&mass, &lightest, 1, MPI_DOUBLE, MPI_MIN, world);
   if (comm->me != 0 || lightest >= BIG) return;
-  const double ftm2v = force->ftm2v, step = update->dt;
-  const double period = 2.0 * MathConst::MY_PI * std::sqrt(lightest / (param.kn * ftm2v));
-  auto crossed = [](bool above, int &warned) {    // warn when dt crosses a bound, once
-    const bool warn = above && !warned;
-    warned = above;
-    return warn;
-  };
-  if (crossed(step > DT_WARN * period, dt_warned[0]))
+  const double step = update->dt;
+  double times[NDTCHECKS];    // the wall's mass is infinite: m_eff = m
+  contact_times(lightest, param.kn, dashpot_on ? param.gamman : 0.0,
+                friction_on ? param.gammas : 0.0, force->ftm2v, times);
+  if (dt_warnings.crossed(DT_PERIOD, step / times[DT_PERIOD]))
     error->warning(FLERR,
                    "{} {}: timestep {} is {:.3g} of the wall contact's period "
                    "{:.4g} (kn {}, lightest mass {}); keep it below {} of the period for accuracy",
-                   name(), id, step, step / period, period, param.kn, lightest, DT_WARN);
-  const double rates[2] = {dashpot_on ? param.gamman : 0.0, friction_on ? param.gammas : 0.0};
-  const char *names[2] = {"gamman", "gammas"}, *terms[2] = {"dashpot", "shear friction"};
-  for (int k = 0; k < 2; k++) {
-    const double relax = rates[k] > 0.0 ? lightest / (rates[k] * ftm2v) : BIG;
-    if (crossed(step > relax, dt_warned[1 + k]))
+                   name(), id, step, step / times[DT_PERIOD], times[DT_PERIOD], param.kn, lightest,
+                   DT_WARN);
+  for (int c : {DT_GAMMAN, DT_GAMMAS}) {
+    const bool dashpot = c == DT_GAMMAN;
+    if (times[c] > 0.0 && dt_warnings.crossed(c, step / times[c]))
       error->warning(FLERR,
                      "{} {}: timestep {} exceeds the relaxation time m/{} = "
                      "{:.4g} of the lightest atom (mass {}): the wall's {} is integrated unstably",
-                     name(), id, step, names[k], relax, lightest, terms[k]);
+                     name(), id, step, dashpot ? "gamman" : "gammas", times[c], lightest,
+                     dashpot ? "dashpot" : "shear friction");
   }
 }
 

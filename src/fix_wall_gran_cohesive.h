@@ -17,6 +17,7 @@
 
 #include <string>
 
+#include "pair_gran_hooke_cohesive_checks.h"
 #include "pair_gran_hooke_cohesive_lanes.h"
 
 namespace LAMMPS_NS {
@@ -78,9 +79,9 @@ class FixWallGranCohesive : public Fix {
   int dashpot_on, friction_on;
 
   double stats[NSTATS], stats_all[NSTATS];
-  int reduced;          // stats_all is the sum of this step's stats over the ranks
-  int dt_warned[3];     // the timestep is beyond the period, dashpot, friction bound
-  int grow_callback;    // the per-atom array is registered with Atom
+  int reduced;    // stats_all is the sum of this step's stats over the ranks
+  GranCohesive::DtWarnings dt_warnings;    // which timestep checks are beyond their bound
+  int grow_callback;                       // the per-atom array is registered with Atom
 
   template <int DASHPOT, int FRICTION, int PLANAR>
   void walls(double wlo, double whi, const double vwall[3]);
