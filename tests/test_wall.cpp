@@ -15,7 +15,7 @@
 //  - restart: a wiggled wall continues in phase; 2 MPI ranks give what one process gives
 //    (Ranks.*, run under mpirun by ctest as test_wall_np2).
 // The measured numbers are printed ("[measured] ...").
-#include "reference_model.h"
+#include "wall_fixture.h"
 
 #include "comm.h"
 #include "domain.h"
@@ -152,99 +152,20 @@ void build(Lammps &L, const Scene &s, const std::vector<std::string> &before = {
 
 // ---------------------------------------------------------------- the fixes
 
-std::string coeffs_of(const Coeffs &c)
-{
-  return "kn " + num(c.kn) + " gamman " + num(c.gamman) + " range " + num(c.range) + " gammas " +
-      num(c.gammas) + " mu " + num(c.mu);
-}
-
 std::string ours(const Coeffs &c, const std::string &wall)
 {
   return "fix wall all wall/gran/cohesive " + coeffs_of(c) + " " + wall;
 }
 
-// LAMMPS's granular wall with the same law at range 0 (its tangential damping is xt times the
-// normal one: with gamman 0 there is no friction to map, and none is asked for)
+// LAMMPS's granular wall with the same law at range 0
 std::string theirs(const Coeffs &c, const std::string &wall, const std::string &style = "wall/gran")
 {
-  const double xt = c.gamman > 0 ? c.gammas / c.gamman : 0.0;
-  return "fix wall all " + style + " granular hooke " + num(c.kn) + " " + num(c.gamman) +
-      " damping velocity tangential linear_nohistory " + num(xt) + " " + num(c.mu) + " " + wall;
+  return "fix wall all " + style + " " + granular_model(c) + " " + wall;
 }
 
-const Coeffs MODEL{5e6, 1e3, 0.0, 30.0, 0.5};
-const Coeffs CAPPED{5e6, 1e3, 0.0, 3e5, 0.5};    // most sliding contacts on mu |F_n|
-const Coeffs NOFRICTION{5e6, 1e3, 0.0, 0.0, 0.0};
 const Coeffs SPRING{5e6, 0.0, 0.0, 0.0, 0.0};    // gamman 0: damping velocity with 0
 
 // ---------------------------------------------------------------- state
-
-// a per-atom array of any rank, by tag, on every rank
-std::vector<std::vector<double>> gathered(Lammps &L, double **a, int ncols)
-{
-  const int n = static_cast<int>(L.lmp->atom->natoms);
-  std::vector<double> buf(static_cast<size_t>(n) * ncols, 0.0);
-  for (int i = 0; i < L.lmp->atom->nlocal; i++) {
-    const int tag = static_cast<int>(L.lmp->atom->tag[i]);
-    for (int k = 0; k < ncols; k++) buf[(tag - 1) * ncols + k] = a[i][k];
-  }
-  MPI_Allreduce(MPI_IN_PLACE, buf.data(), n * ncols, MPI_DOUBLE, MPI_SUM, L.lmp->world);
-  std::vector<std::vector<double>> rows(n);
-  for (int t = 0; t < n; t++) rows[t].assign(buf.begin() + t * ncols, buf.begin() + (t + 1) * ncols);
-  return rows;
-}
-std::vector<Vec> gathered3(Lammps &L, double **a)
-{
-  std::vector<Vec> out;
-  for (const auto &r : gathered(L, a, 3)) out.push_back({r[0], r[1], r[2]});
-  return out;
-}
-
-struct Snap {
-  std::vector<Vec> f, t, x, v, w;
-  std::vector<double> vec;    // the fix's global vector (ours only)
-};
-
-Snap snap(Lammps &L, bool vector)
-{
-  Snap s;
-  auto *atom = L.lmp->atom;
-  s.f = gathered3(L, atom->f);
-  s.t = gathered3(L, atom->torque);
-  s.x = gathered3(L, atom->x);
-  s.v = gathered3(L, atom->v);
-  s.w = gathered3(L, atom->omega);
-  if (vector) {
-    auto *fix = L.lmp->modify->get_fix_by_id("wall");
-    for (int k = 0; k < fix->size_vector; k++) s.vec.push_back(fix->compute_vector(k));
-  }
-  return s;
-}
-
-struct Diff {
-  double max_abs = 0, scale = 0, max_rel = 0;
-  double rel() const { return scale > 0 ? max_abs / scale : 0.0; }
-};
-
-// largest |a_i - b_i|, against the largest |a_i|; per-atom relative over atoms above 1e-3 of it
-Diff diff(const std::vector<Vec> &a, const std::vector<Vec> &b)
-{
-  Diff d;
-  for (const auto &x : a) d.scale = std::max(d.scale, norm(x));
-  for (size_t i = 0; i < a.size(); i++) {
-    const double e = norm(a[i] - b[i]);
-    d.max_abs = std::max(d.max_abs, e);
-    if (norm(a[i]) > 1e-3 * d.scale) d.max_rel = std::max(d.max_rel, e / norm(a[i]));
-  }
-  return d;
-}
-
-void report(const std::string &what, const Diff &d)
-{
-  printf("[measured] %-66s max |diff| %.3e (scale %.4g: %.3e) per-atom %.3e\n", what.c_str(),
-         d.max_abs, d.scale, d.rel(), d.max_rel);
-  fflush(stdout);
-}
 
 // the nearest point of a wall to x (planes: the nearer of lo and hi, as fix wall/gran picks)
 struct Wall {
@@ -364,10 +285,6 @@ Branches branches(const Scene &s, const Wall &wall, const Coeffs &c)
 const char *const AXIS = "xyz";
 
 // the comparisons with fix wall/gran need the GRANULAR package
-#define NEEDS_GRANULAR()                                                                           \
-  if (!LAMMPS_NS::Info::has_package("GRANULAR"))                                                   \
-  GTEST_SKIP() << "needs LAMMPS's GRANULAR package (fix wall/gran)"
-
 // ---------------------------------------------------------------- (a) step 0, planes
 
 struct PlaneCase {

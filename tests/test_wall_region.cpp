@@ -18,7 +18,7 @@
 //  - restart: a moving region continues as the uninterrupted run; 2 MPI ranks give what one
 //    process gives (Ranks.*, run under mpirun by ctest as test_wall_region_np2).
 // The measured numbers are printed ("[measured] ...").
-#include "reference_model.h"
+#include "wall_fixture.h"
 
 #include "comm.h"
 #include "fix.h"
@@ -196,11 +196,6 @@ void build(Lammps &L, const Scene &s, const std::vector<std::string> &before = {
 
 // ---------------------------------------------------------------- the fixes
 
-std::string coeffs_of(const Coeffs &c)
-{
-  return "kn " + num(c.kn) + " gamman " + num(c.gamman) + " range " + num(c.range) + " gammas " +
-      num(c.gammas) + " mu " + num(c.mu);
-}
 std::string ours(const Coeffs &c, const std::string &tail = "region w")
 {
   return "fix wall all wall/gran/cohesive/region " + coeffs_of(c) + " " + tail;
@@ -208,90 +203,8 @@ std::string ours(const Coeffs &c, const std::string &tail = "region w")
 // LAMMPS's granular region wall with the same law at range 0
 std::string theirs(const Coeffs &c, const std::string &tail = "region w")
 {
-  const double xt = c.gamman > 0 ? c.gammas / c.gamman : 0.0;
-  return "fix wall all wall/gran/region granular hooke " + num(c.kn) + " " + num(c.gamman) +
-      " damping velocity tangential linear_nohistory " + num(xt) + " " + num(c.mu) + " " + tail;
+  return "fix wall all wall/gran/region " + granular_model(c) + " " + tail;
 }
-
-const Coeffs MODEL{5e6, 1e3, 0.0, 30.0, 0.5};
-const Coeffs CAPPED{5e6, 1e3, 0.0, 3e5, 0.5};
-const Coeffs NOFRICTION{5e6, 1e3, 0.0, 0.0, 0.0};
-
-// ---------------------------------------------------------------- state
-
-std::vector<std::vector<double>> gathered(Lammps &L, double **a, int ncols)
-{
-  const int n = static_cast<int>(L.lmp->atom->natoms);
-  std::vector<double> buf(static_cast<size_t>(n) * ncols, 0.0);
-  for (int i = 0; i < L.lmp->atom->nlocal; i++) {
-    const int tag = static_cast<int>(L.lmp->atom->tag[i]);
-    for (int k = 0; k < ncols; k++) buf[(tag - 1) * ncols + k] = a[i][k];
-  }
-  MPI_Allreduce(MPI_IN_PLACE, buf.data(), n * ncols, MPI_DOUBLE, MPI_SUM, L.lmp->world);
-  std::vector<std::vector<double>> rows(n);
-  for (int t = 0; t < n; t++) rows[t].assign(buf.begin() + t * ncols, buf.begin() + (t + 1) * ncols);
-  return rows;
-}
-std::vector<Vec> gathered3(Lammps &L, double **a)
-{
-  std::vector<Vec> out;
-  for (const auto &r : gathered(L, a, 3)) out.push_back({r[0], r[1], r[2]});
-  return out;
-}
-
-struct Snap {
-  std::vector<Vec> f, t, x, v, w;
-  std::vector<double> vec;                  // the fix's global vector (ours only)
-  std::vector<std::vector<double>> rows;    // the fix's per-atom array (with contacts)
-};
-
-Snap snap(Lammps &L, bool vector)
-{
-  Snap s;
-  auto *atom = L.lmp->atom;
-  s.f = gathered3(L, atom->f);
-  s.t = gathered3(L, atom->torque);
-  s.x = gathered3(L, atom->x);
-  s.v = gathered3(L, atom->v);
-  s.w = gathered3(L, atom->omega);
-  auto *fix = L.lmp->modify->get_fix_by_id("wall");
-  if (!fix) return s;
-  if (vector)
-    for (int k = 0; k < fix->size_vector; k++) s.vec.push_back(fix->compute_vector(k));
-  if (fix->peratom_flag) s.rows = gathered(L, fix->array_atom, fix->size_peratom_cols);
-  return s;
-}
-
-struct Diff {
-  double max_abs = 0, scale = 0, max_rel = 0;
-  double rel() const { return scale > 0 ? max_abs / scale : 0.0; }
-};
-// largest |a_i - b_i| over the atoms picked, against the largest |a_i|; per-atom relative over
-// the atoms above 1e-3 of it
-Diff diff(const std::vector<Vec> &a, const std::vector<Vec> &b, const std::vector<bool> &pick = {})
-{
-  Diff d;
-  for (size_t i = 0; i < a.size(); i++)
-    if (pick.empty() || pick[i]) d.scale = std::max(d.scale, norm(a[i]));
-  for (size_t i = 0; i < a.size(); i++) {
-    if (!pick.empty() && !pick[i]) continue;
-    const double e = norm(a[i] - b[i]);
-    d.max_abs = std::max(d.max_abs, e);
-    if (norm(a[i]) > 1e-3 * d.scale) d.max_rel = std::max(d.max_rel, e / norm(a[i]));
-  }
-  return d;
-}
-
-void report(const std::string &what, const Diff &d)
-{
-  printf("[measured] %-70s max |diff| %.3e (scale %.4g: %.3e) per-atom %.3e\n", what.c_str(),
-         d.max_abs, d.scale, d.rel(), d.max_rel);
-  fflush(stdout);
-}
-
-#define NEEDS_GRANULAR()                                                                           \
-  if (!LAMMPS_NS::Info::has_package("GRANULAR"))                                                   \
-  GTEST_SKIP() << "needs LAMMPS's GRANULAR package (fix wall/gran/region)"
 
 // ---------------------------------------------------------------- (a) the regions
 
