@@ -50,3 +50,17 @@ add_peer_deck(granregion_funnel ${peer_examples}/granregion/in.granregion.funnel
   --thermo 500 --meff "0.5*v_density*4/3*PI*(0.5*(v_rlo+v_rhi))^3")
 # one sphere every 10 steps dropped onto a floor (fix deposit)
 add_peer_deck(deposit ${peer}/in.deposit.sphere --steps 10000 --thermo 100 --meff ${meff_d1})
+
+# The same decks with their walls ours too (--walls): fix wall/gran and wall/gran/region
+# (hooke/history, hertz/history) become wall/gran/cohesive(/region) in ours and wall/gran(/region)
+# granular hooke ... damping velocity in the granular runs, the wall's dashpot scaled by the
+# particle's mass (2 meff: a wall contact's effective mass is m).  The wall's friction is off in
+# every run: LAMMPS's wall takes the friction torque's lever R_i, ours R_i + gap/2, a difference
+# of the law that separates the trajectories from the first sliding wall contact on
+# (doc/crosscheck.md, "Peer decks": measured with --wall-friction, not a test)
+add_peer_deck(walls_pour ${peer_examples}/pour/in.pour --walls --steps 12000 --thermo 200
+  --meff ${meff_d1})
+add_peer_deck(walls_granregion_box ${peer_examples}/granregion/in.granregion.box --walls
+  --steps 4000 --thermo 100 --meff ${meff_d1})
+add_peer_deck(walls_granregion_funnel ${peer_examples}/granregion/in.granregion.funnel --walls
+  --steps 12000 --thermo 500 --meff "0.5*v_density*4/3*PI*(0.5*(v_rlo+v_rhi))^3")

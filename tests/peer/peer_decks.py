@@ -5,7 +5,7 @@ pair_style granular in place of its pair style, and compare their thermo output
 
   peer_decks.py DECK --workdir DIR [--np N] [--steps N] [--thermo N] [--meff EXPR]
                 [--skin-factor F] [--rtol R] [--rtol-ours R2] [--ignore COLUMN ...]
-                [--var NAME VALUE ...]
+                [--var NAME VALUE ...] [--walls [--meff-wall EXPR] [--wall-friction]]
 
 The deck's pair style (gran/hooke, gran/hooke/history or gran/hertz/history, also as the one
 sub-style of pair_style hybrid) is replaced in four runs:
@@ -20,9 +20,22 @@ sub-style of pair_style hybrid) is replaced in four runs:
 K and M are the deck's kn and xmu; G and S its gamman and gammat (NULL: gamman/2, as those
 styles default it) times EXPR, a LAMMPS equal-style formula (default 1): those styles scale
 their dashpots by the pair's effective mass, ours and `damping velocity` do not, so EXPR is
-the effective mass of the deck's typical pair.  The deck's walls (fix wall/gran,
-wall/gran/region) and insertion (fix pour, fix deposit) stay as they are, and every run
-starts from the deck's empty box.  Dumps go; the runs are cut to N steps in all (--steps; the
+the effective mass of the deck's typical pair.  The deck's insertion (fix pour, fix deposit)
+stays as it is, and every run starts from the deck's empty box.  Its walls (fix wall/gran,
+wall/gran/region) stay as they are, unless --walls: then their classic styles (hooke,
+hooke/history, hertz/history) are replaced as the pair is, in every run:
+  ours          fix ID G wall/gran/cohesive kn K gamman G [gammas S mu M] <wall args>
+                (wall/gran/region: wall/gran/cohesive/region ... region RID)
+  granular      fix ID G wall/gran granular hooke K G tangential linear_nohistory S/G M
+                damping velocity <wall args>   (wall/gran/region likewise)
+with the wall's own coefficients mapped as the pair's, but for the effective mass: a wall
+contact's is the particle's mass m, not m/2, so the wall's dashpots are scaled by
+--meff-wall (default 2*(EXPR), the mass of the particle of the deck's typical size).  The
+wall's friction is off in both (gammas, mu, xt all 0) unless --wall-friction: LAMMPS's wall
+puts the tangential force's torque at the lever R_i, ours at R_i + gap/2 (the pair's rule,
+R_i - overlap/2 in contact), so with friction the two differ by the law, not by round-off,
+from the first sliding wall contact on; --wall-friction measures that (summary.json), and
+the check below then fails by design.  Dumps go; the runs are cut to N steps in all (--steps; the
 rest of the deck is dropped); thermo every --thermo steps, with 15 digits, and three
 columns more: c_peer_ke and c_peer_rot (translational and rotational kinetic energy; the
 funnel's `ke` is -0 all along its first run, its temperature having counted the degrees of
@@ -96,19 +109,51 @@ def formula(token):
     return "(" + re.sub(r"\$([A-Za-z0-9_])", r"v_\1", token) + ")"
 
 
-def mapping(style, args, meff):
-    """Variable definitions for the mapped coefficients of a gran/* pair style line."""
+def mapping(style, args, meff, prefix="peer", friction=True, what="pair_style"):
+    """Variable definitions (prefix_kn, _gn, _xt, _gs, _mu) for the mapped coefficients of a
+    gran/* pair style line, or of a wall/gran(/region) fix's classic style (what); without
+    friction the tangential terms are 0 (xt, gammas and mu)."""
     if style not in GRAN_STYLES or len(args) < 6:
-        raise SystemExit(f"peer_decks.py: cannot map pair_style {style} {' '.join(args)}")
+        raise SystemExit(f"peer_decks.py: cannot map {what} {style} {' '.join(args)}")
     kn, _kt, gamman, gammat, xmu = args[:5]
     gn = formula(gamman)
     # the ratio first, so that granular's xt * gamman is ours' gammas to the last bit
     xt = "0.5" if gammat == "NULL" else f"{formula(gammat)}/{gn}"
-    return [f"variable peer_kn equal {formula(kn)}",
-            f"variable peer_gn equal {gn}*({meff})",
-            f"variable peer_xt equal {xt}",
-            "variable peer_gs equal v_peer_xt*v_peer_gn",
-            f"variable peer_mu equal {formula(xmu)}"]
+    if not friction:
+        xt, xmu = "0", "0"
+    return [f"variable {prefix}_kn equal {formula(kn)}",
+            f"variable {prefix}_gn equal {gn}*({meff})",
+            f"variable {prefix}_xt equal {xt}",
+            f"variable {prefix}_gs equal v_{prefix}_xt*v_{prefix}_gn",
+            f"variable {prefix}_mu equal {formula(xmu)}"]
+
+
+WALL_FIXES = ("wall/gran", "wall/gran/region")
+
+
+def wall_fix(words, variant, meff_wall, friction):
+    """A deck's fix wall/gran or wall/gran/region line (words) with its classic style
+    replaced: variable definitions and the new fix command"""
+    fid, group, fstyle, gstyle = words[1:5]
+    coeffs = words[5:11]
+    rest = words[11:]
+    if len(coeffs) < 6:
+        raise SystemExit(f"peer_decks.py: cannot map fix {' '.join(words[1:])}")
+    if rest and rest[0] == "limit_damping":
+        rest = rest[1:]
+    prefix = "peer_w_" + re.sub(r"\W", "_", fid)
+    out = mapping("gran/" + gstyle, coeffs, meff_wall, prefix, friction, f"fix {fid} {fstyle}")
+    vals = {key: (f"$(v_{prefix}_{key}*(1+2.220446049250313e-16))" if variant == "granular-ulp"
+                  else f"$(v_{prefix}_{key})") for key in ("kn", "gn", "gs", "xt", "mu")}
+    if variant == "ours":
+        law = "kn {kn} gamman {gn}" + (" gammas {gs} mu {mu}" if friction else "")
+        out.append(f"fix {fid} {group} {fstyle.replace('wall/gran', 'wall/gran/cohesive')} "
+                   + law.format(**vals) + " " + " ".join(rest))
+    else:
+        out.append(f"fix {fid} {group} {fstyle} granular hooke {vals['kn']} {vals['gn']} "
+                   f"tangential linear_nohistory {vals['xt']} {vals['mu']} damping velocity "
+                   + " ".join(rest))
+    return out
 
 
 # each run's pair style and pair_coeff arguments.  $(v_x) gives the mapped values to the last
@@ -124,12 +169,14 @@ VARIANTS = ["ours", "granular", "granular-skin", "granular-ulp"]
 YARDSTICKS = ["granular-skin", "granular-ulp"]
 
 
-def rewrite(cmds, variant, deckdir, steps, thermo, meff, skin_factor):
-    """The deck's commands for one variant (ours, granular, granular-skin, granular-ulp)."""
+def rewrite(cmds, variant, deckdir, steps, thermo, meff, skin_factor, walls=False,
+            meff_wall=None, wall_friction=False):
+    """The deck's commands for one variant (ours, granular, granular-skin, granular-ulp);
+    with walls, its fix wall/gran and wall/gran/region lines too."""
     style, coeffs = STYLES["ours" if variant == "ours" else "granular"]
     coeffs = coeffs.format(**(ULP if variant == "granular-ulp" else EXACT))
     out = ["plugin load grancohesiveplugin.so"] if variant == "ours" else []
-    hybrid, left, replaced, skin = False, steps, False, False
+    hybrid, left, replaced, skin, nwalls = False, steps, False, False, 0
     for cmd in cmds:
         words = cmd.split()
         name = words[0]
@@ -156,6 +203,10 @@ def rewrite(cmds, variant, deckdir, steps, thermo, meff, skin_factor):
             else:
                 out.append(f"pair_coeff {words[1]} {words[2]} {coeffs}")
             continue
+        if walls and name == "fix" and len(words) > 4 and words[3] in WALL_FIXES:
+            out += wall_fix(words, variant, meff_wall or f"2*({meff})", wall_friction)
+            nwalls += 1
+            continue
         if name == "neighbor" and variant == "granular-skin":
             out.append(f"neighbor $({skin_factor}*{formula(words[1])}) {' '.join(words[2:])}")
             skin = True
@@ -180,6 +231,8 @@ def rewrite(cmds, variant, deckdir, steps, thermo, meff, skin_factor):
         out.append(cmd)
     if not replaced:
         raise SystemExit("peer_decks.py: the deck has no granular pair_style to replace")
+    if walls and not nwalls:
+        raise SystemExit("peer_decks.py: --walls, but the deck has no fix wall/gran(/region) in the run")
     if variant == "granular-skin" and not skin:
         raise SystemExit("peer_decks.py: the deck sets no neighbor skin to change")
     return "\n".join(out) + "\n"
@@ -211,6 +264,9 @@ def main():
     ap.add_argument("--rtol-ours", type=float, default=1e-6)
     ap.add_argument("--ignore", action="append", default=[])
     ap.add_argument("--var", nargs=2, action="append", default=[])
+    ap.add_argument("--walls", action="store_true")
+    ap.add_argument("--meff-wall")
+    ap.add_argument("--wall-friction", action="store_true")
     args = ap.parse_args()
 
     deck = os.path.abspath(args.deck)
@@ -221,7 +277,7 @@ def main():
         work = os.path.join(os.path.abspath(args.workdir), variant)
         os.makedirs(work, exist_ok=True)
         text = rewrite(cmds, variant, os.path.dirname(deck), args.steps, args.thermo, args.meff,
-                       args.skin_factor)
+                       args.skin_factor, args.walls, args.meff_wall, args.wall_friction)
         path = os.path.join(work, "in." + os.path.basename(deck).removeprefix("in.") + "." + variant)
         with open(path, "w") as f:
             f.write(text)
@@ -283,7 +339,9 @@ def main():
                "first_beyond": first, "rows_compared": n_before,
                "rows_with_contacts": len(touching), "worst_before_chaos": worst,
                "worst_all_rows": {v: max(diffs[v]) for v in others},
-               "atoms_end": ref[steps[-1]].get("Atoms")}
+               "atoms_end": ref[steps[-1]].get("Atoms"),
+               "walls": ("ours, " + ("with" if args.wall_friction else "without") + " friction")
+               if args.walls else "the deck's"}
     with open(os.path.join(args.workdir, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
     return finish(failures)
