@@ -130,7 +130,7 @@ set_tests_properties(scene_sweep_folder PROPERTIES ENVIRONMENT "${test_env}" LAB
 # (0.07 per disc): that settle warns, with the kinetic energy; the default cap settles it to rest
 # (42000 steps), stopping at the first check below restke, the kinetic energy it prints the mean
 # of the last 1000 steps' thermo; the pour likewise.  On NT 9 also: stopped at rest is the settle
-# of that many steps bit for bit (restke 0), restke 1e-2 stops no later, restke -1 an error.
+# of that many steps bit for bit (restke 0), restke 1e-2 stops sooner, restke -1 an error.
 # 3D: 900 spheres (15 x 15 x 4), a settle of 10000 steps warns, the default reaches rest (23000).
 # About 6 s and 11 s of CPU on a quiet 2-core machine
 add_test(NAME scene_disorder_rest COMMAND ${Python3_EXECUTABLE} ${scene}/check_disorder.py rest)

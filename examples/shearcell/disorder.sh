@@ -14,7 +14,10 @@
 # discs (NT 101) at v_fr = 5, each run on 2 MPI ranks; default small medium.
 # The deck is copied to OUTDIR/in.shearcell on the first call and that copy is run by every
 # later call, so that edits of the deck in the checkout do not mix into one ensemble.
-# Every run first settles under the load for 50000 steps (settle), then shears.
+# Every run first settles under the load (settle), then shears.  A deck with restke (the pour and
+# the settle stop at rest, doc/disorder.md) settles until the cell is at rest, at most 500000 steps
+# (SETTLE=N another cap; POURSTEPS=N a cap for the pours other than the deck's 500000); an OUTDIR
+# whose copy of the deck is older settles 50000 steps, as its ensembles did.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 out=${1:-/tmp/grancoh-disorder}; shift || true
@@ -27,7 +30,14 @@ if [ ! -f "$out/in.shearcell" ]; then
   (cd "$top" && git log -1 --format='%H %cd' -- examples/shearcell/in.shearcell) > "$out/deck.commit" 2>/dev/null || true
 fi
 deck=$out/in.shearcell
-common=(--set p 1e4 --set settle 50000)
+pour=()
+if grep -q '^variable restke ' "$deck"; then
+  settle=${SETTLE:-500000}
+  if [ -n "${POURSTEPS:-}" ]; then pour=(--set poursteps "$POURSTEPS"); fi
+else
+  settle=50000
+fi
+common=(--set p 1e4 --set settle "$settle" ${pour[@]+"${pour[@]}"})
 
 # one size and velocity: the lattice once (it has no randomness: every seed gives the same cell),
 # then jitter, poly and poured over the seeds
@@ -54,7 +64,7 @@ amounts() {  # NT steps-at-v_fr-0.5 amounts
 
 # the friction law: mean shear against p, each kind over the seeds
 friction() {  # vfr steps outevery
-  local fixed=(--set settle 50000 --set NT 27 --set vfr "$1" --set steps "$2" --set outevery "$3")
+  local fixed=(--set settle "$settle" ${pour[@]+"${pour[@]}"} --set NT 27 --set vfr "$1" --set steps "$2" --set outevery "$3")
   local d=$out/friction_vfr$1 pressures=1e3,1e4,3e4,1e5,3e5    # 1e6 crushes the loose cells (overlap 0.5)
   "$sweep" "$deck" "$d/jitter" "${fixed[@]}" --set jitter 0.1 --var p $pressures --var seed "$seeds"
   "$sweep" "$deck" "$d/poly" "${fixed[@]}" --set poly 0.1 --var p $pressures --var seed "$seeds"

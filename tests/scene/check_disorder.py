@@ -23,7 +23,7 @@ settle), checked on small cells.
       warning, the kinetic energy per disc at the end above restke; with the default cap it stops
       at the first check below restke, later, and the kinetic energy it prints is the mean of the
       thermo's over the last 1000 steps, below restke, the check before it above; the pour likewise.  In 2D also: a stopped settle is the settle of
-      that many steps (restke 0), bit for bit; a larger restke stops no later; restke < 0 an error
+      that many steps (restke 0), bit for bit; a larger restke stops sooner; restke < 0 an error
   check_disorder.py wallfreeze   a settled jittered cell with wallfreeze D: the wall gains
       exactly the mobile discs centred below D r, where they settled, and they stay there under
       shear; the same on 2 ranks (counts); a D that reaches the top layer, or D < 0, is an error;
@@ -481,8 +481,8 @@ def rest(args):
         stop = rest_report(small["stop"][1])[0].get("settle", (False, 0, 0))
         loose = rest_report(small["loose"][1])[0].get("settle", (False, 0, 0))
         fixed = rest_report(small["fixed"][1])
-        check(failures, stop[0] and loose[0] and loose[1] <= stop[1],
-              f"NT 9 jittered: at rest after {stop[1]} steps with restke 1e-4, {loose[1]} with 1e-2")
+        check(failures, stop[0] and loose[0] and loose[1] < stop[1],
+              f"NT 9 jittered: at rest after {stop[1]} steps with restke 1e-4, sooner with 1e-2: {loose[1]}")
         check(failures, fixed[0].get("settle", (None,))[0] is False and fixed[0]["settle"][1] == stop[1]
               and not fixed[1], f"restke 0, settle {stop[1]}: exactly that many steps, no warning")
         check(failures, np.array_equal(by_position(cells["stop"]), by_position(cells["fixed"])),
