@@ -2,7 +2,8 @@
 """The angle of repose of a pile in a rotating drum (examples/drum), from a LAMMPS dump.
 
   tools/repose.py DUMP --radius R [--out FILE] [--plot PNG] [--column W] [--trim F]
-                  [--wall W] [--from-time T] [--dt DT] [--label TEXT] [--compare DUMP2 --label2 TEXT]
+                  [--wall W] [--from-time T] [--dt DT] [--label TEXT]
+                  [--compare DUMP2 [--label2 TEXT]] ...
 
 DUMP: a `dump custom` text file with id, x, y and radius (examples/drum/in.drum writes one),
 the drum's axis at x = y = 0, gravity along -y.  For each dumped step the free surface is
@@ -17,8 +18,9 @@ the surface rises to +x, as it does for a drum turning counter-clockwise).
 Output: FILE (default DUMP + ".repose"): a row per dumped step, `step angle_deg columns
 rms_residual`; on the screen the mean and standard deviation of the angle over the steps
 after --from-time (in steps if --dt is not given; default: the second half of the steps).
---plot: the angle against the step (or the time, with --dt) as PNG (matplotlib; with
---compare a second dump drawn on the same axes).
+--plot: the angle against the step (or the time, with --dt) as PNG (matplotlib; each
+--compare another dump drawn on the same axes, its file DUMP2.repose, its label the --label2
+of the same rank).
 """
 import argparse
 import math
@@ -110,13 +112,13 @@ def main():
     ap.add_argument("--from-time", type=float)
     ap.add_argument("--dt", type=float)
     ap.add_argument("--label", default=None)
-    ap.add_argument("--compare")
-    ap.add_argument("--label2", default=None)
+    ap.add_argument("--compare", action="append", default=[])
+    ap.add_argument("--label2", action="append", default=[])
     args = ap.parse_args()
 
     series = [(args.dump, args.label or args.dump)]
-    if args.compare:
-        series.append((args.compare, args.label2 or args.compare))
+    for k, path in enumerate(args.compare):
+        series.append((path, args.label2[k] if k < len(args.label2) else path))
     results = []
     for k, (path, label) in enumerate(series):
         rows = angles(path, args)

@@ -75,6 +75,32 @@ class TooShort(unittest.TestCase):
         rows = bench.scale_rows_for(self.scene, m, m)
         self.assertEqual([r[5] for r in rows], ["1.00", "1.00", "-"])
 
+    def test_walls_table(self):
+        # the Modify section parsed; the run without walls got no CPU tick: the wall fix's own
+        # time (Modify less that run's) is not divided by, the Modify ratio is
+        r = bench.parse(SCREEN + "Modify  | 0.001      | 0.001      | 0.001      |   0.0 |  50.0 | 24.27\n",
+                        "walls 864")
+        self.assertAlmostEqual(r["modify_wall"], 0.001)
+        self.assertAlmostEqual(r["modify_cpu"], 0.0005)
+        self.assertNotIn("modify_cpu", bench.parse(SCREEN, "3D 864"))
+
+        def wrun(mod_cpu, mod_wall=1e-3):
+            x = run(2e-3, 2e-3)
+            x.update(modify_cpu=mod_cpu, modify_wall=mod_wall)
+            return x
+        q = ("modify_cpu", "modify_wall", "loop_cpu", "loop_wall")
+        m = {k: {key: bench.med([wrun(v)], key) for key in q}
+             for k, v in {"no wall": 0.0, "plane coh": 2e-3, "plane gr": 1e-3,
+                          "region coh": 1e-3, "region gr": 0.0}.items()}
+        scene = bench.Scene("walls", "walls.in", "nc", 6)
+        plane, region = bench.wall_rows_for(scene, 1, 20, m)
+        self.assertEqual(plane[4], "plane")
+        self.assertEqual(plane[7], bench.TOO_SHORT)          # the run without walls
+        self.assertEqual(plane[8], "2.00")                   # Modify coh / gr (CPU)
+        self.assertEqual(plane[9], "-")                      # wall fix: base too short
+        self.assertEqual(region[6], bench.TOO_SHORT)         # granular region Modify
+        self.assertEqual(region[8], "-")
+
     def test_check_output(self):
         with tempfile.TemporaryDirectory() as out:
             rep = bench.Report(out)
