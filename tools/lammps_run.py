@@ -30,6 +30,7 @@ Thermo output (LAMMPS's screen output or log file):
   compare(a, b, rtol, atol, what, ignore=(), match="row")  two tables of thermo_rows():
                   (failures, largest relative difference)
 """
+import glob
 import os
 import re
 import struct
@@ -113,6 +114,18 @@ def installed_packages():
     if not block:
         raise RuntimeError(f"`{lmp} -h` lists no installed packages:\n{out[-2000:]}")
     return set(block.group(1).split())
+
+
+def processes_in(folder):
+    """pids of the processes whose working folder is under folder (a killed run that goes on)."""
+    pids = []
+    for d in glob.glob("/proc/[0-9]*"):
+        try:
+            if os.path.realpath(os.readlink(os.path.join(d, "cwd"))).startswith(os.path.realpath(folder)):
+                pids.append(int(os.path.basename(d)))
+        except OSError:
+            pass
+    return pids
 
 
 def scratch(prefix="grancoh-"):

@@ -41,18 +41,6 @@ def command(folder, np):
             "--np", str(np), "--every", "5"]
 
 
-def in_folder(folder):
-    """pids of the processes whose working folder is under folder."""
-    pids = []
-    for d in glob.glob("/proc/[0-9]*"):
-        try:
-            if os.path.realpath(os.readlink(os.path.join(d, "cwd"))).startswith(os.path.realpath(folder)):
-                pids.append(int(os.path.basename(d)))
-        except OSError:
-            pass
-    return pids
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--np", type=int, default=1)
@@ -83,9 +71,9 @@ def main():
         proc.wait()
         log.close()
         t0 = time.time()
-        while in_folder(killed) and time.time() - t0 < 60:
+        while lammps_run.processes_in(killed) and time.time() - t0 < 60:
             time.sleep(0.2)
-        check(not in_folder(killed), "no run of the killed sweep goes on")
+        check(not lammps_run.processes_in(killed), "no run of the killed sweep goes on")
         step = max([lammps_run.restart_step(p) or 0 for p in glob.glob(os.path.join(run, "run.restart.*"))] + [0])
         check(0 < step < STEPS and not os.path.exists(os.path.join(run, "done")),
               f"killed in the middle of NT9 (its newest restart file: step {step} of {STEPS})")

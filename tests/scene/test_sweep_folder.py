@@ -40,18 +40,6 @@ def sweep(folder, *args):
     return out
 
 
-def in_folder(folder):
-    """pids of the processes whose working folder is under folder."""
-    pids = []
-    for d in glob.glob("/proc/[0-9]*"):
-        try:
-            if os.path.realpath(os.readlink(os.path.join(d, "cwd"))).startswith(os.path.realpath(folder)):
-                pids.append(int(os.path.basename(d)))
-        except OSError:
-            pass
-    return pids
-
-
 def read(path):
     with open(path) as f:
         return f.read()
@@ -130,7 +118,7 @@ class SweepFolder(unittest.TestCase):
                     second.kill()
                     print(second.output())
                 print(first.output())
-                wait_for("the killed sweeps' runs to end", lambda: not in_folder(top))
+                wait_for("the killed sweeps' runs to end", lambda: not lammps_run.processes_in(top))
 
     def test_other_settings_refused(self):
         with lammps_run.scratch("sweepfolder-") as top:
