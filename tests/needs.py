@@ -9,24 +9,12 @@ which CTest reports as a skip (the test's SKIP_RETURN_CODE).  A LAMMPS that cann
 is a failure, never a skip.
 """
 import os
-import re
 import subprocess
 import sys
 
+from lammps_run import lammps_info    # tools/, on PYTHONPATH in the tests
+
 SKIP = 77
-
-
-def lammps_info(lmp):
-    """(version string, set of installed packages) of the LAMMPS executable lmp."""
-    proc = subprocess.run([lmp, "-h"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          text=True, timeout=120)
-    if proc.returncode != 0:
-        raise RuntimeError(f"`{lmp} -h` failed (exit {proc.returncode}):\n{proc.stdout[-2000:]}")
-    version = re.search(r"Simulator - (.+)", proc.stdout)
-    block = re.search(r"Installed packages:\s*\n\s*\n(.*?)\n\s*\n", proc.stdout, re.S)
-    if not block:
-        raise RuntimeError(f"`{lmp} -h` lists no installed packages")
-    return (version.group(1).strip() if version else "of unknown version"), set(block.group(1).split())
 
 
 def main(argv):

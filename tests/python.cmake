@@ -7,7 +7,7 @@ if(NOT EXISTS "${lammps_python}/lammps/core.py")
     "the test of examples/python is left out")
   return()
 endif()
-set(python_env ${test_env} "PYTHONPATH=${lammps_python}"
+set(python_env ${test_env} "PYTHONPATH=${lammps_python}:${test_pythonpath}"
   "LD_LIBRARY_PATH=${LAMMPS_BINARY_DIR}:${CMAKE_BINARY_DIR}")
 set(check_py ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_shearcell_py.py)
 # 90 discs at p = 2e4, v_fr = 1: a slip every lattice spacing over v_fr (2r / v_fr = 2), the

@@ -105,15 +105,23 @@ def host_lammps(**extra):
     return lmp, environment(LD_LIBRARY_PATH=ld, **extra)
 
 
-def installed_packages():
-    """The optional packages of the LAMMPS tools/lmp runs, from its `-h` ("Installed packages:")."""
-    lmp, env = host_lammps()
-    out = subprocess.run([lmp, "-h"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                         env=env, timeout=120).stdout
-    block = re.search(r"Installed packages:\s*\n\s*\n(.*?)\n\s*\n", out, re.S)
+def lammps_info(lmp, env=None):
+    """(version string, set of installed packages) of the LAMMPS executable lmp, from its `-h`."""
+    proc = subprocess.run([lmp, "-h"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True, env=env, timeout=120)
+    if proc.returncode != 0:
+        raise RuntimeError(f"`{lmp} -h` failed (exit {proc.returncode}):\n{proc.stdout[-2000:]}")
+    version = re.search(r"Simulator - (.+)", proc.stdout)
+    block = re.search(r"Installed packages:\s*\n\s*\n(.*?)\n\s*\n", proc.stdout, re.S)
     if not block:
-        raise RuntimeError(f"`{lmp} -h` lists no installed packages:\n{out[-2000:]}")
-    return set(block.group(1).split())
+        raise RuntimeError(f"`{lmp} -h` lists no installed packages")
+    return (version.group(1).strip() if version else "of unknown version"), set(block.group(1).split())
+
+
+def installed_packages():
+    """The optional packages of the LAMMPS tools/lmp runs."""
+    lmp, env = host_lammps()
+    return lammps_info(lmp, env)[1]
 
 
 def processes_in(folder):

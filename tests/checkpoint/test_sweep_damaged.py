@@ -25,12 +25,11 @@ import subprocess
 import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(TOP, "tools"))
-import lammps_run  # noqa: E402
+import lammps_run
 
 SWEEP = os.path.join(TOP, "tools", "sweep")
 DECK = os.path.join(TOP, "examples", "shearcell", "in.shearcell")
-from test_checkpoint import check, report  # noqa: E402
+from test_checkpoint import check, report
 
 STEPS = 3000
 

@@ -19,20 +19,11 @@ import os
 import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(TOP, "tools"))
-sys.path.insert(0, os.path.join(TOP, "tests", "decks"))
-import lammps_run  # noqa: E402
-from run_deck import finish  # noqa: E402
+import lammps_run
+import repose
+from run_deck import finish
 
 DECK = os.path.join(TOP, "examples", "drum", "in.drum")
-
-
-def load_repose():
-    import importlib.util
-    spec = importlib.util.spec_from_file_location("repose", os.path.join(TOP, "tools", "repose.py"))
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 def main():
@@ -45,7 +36,6 @@ def main():
     ap.add_argument("--min-angle", type=float, default=5.0)
     ap.add_argument("--min-steeper", type=float, default=5.0)
     args = ap.parse_args()
-    repose = load_repose()
     variables = dict(args.var)
     radius = float(variables.get("R", 20))
     failures, summary = [], {"np": args.np, "range": args.range, "vars": variables}

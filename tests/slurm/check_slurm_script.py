@@ -22,8 +22,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(TOP, "tools"))
-import lammps_run  # noqa: E402
+import lammps_run
 
 SCRIPT = os.path.join(TOP, "examples", "shearcell", "slurm.sh")
 NOTE = "NOTE: in.shearcell: snapevery = 100000: snapshots left out: "
