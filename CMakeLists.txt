@@ -172,6 +172,7 @@ option(GRANCOH_OMP "Build pair_style gran/hooke/cohesive/omp (needs LAMMPS's OPE
 add_library(grancohesiveplugin MODULE
   src/grancohesiveplugin.cpp
   src/pair_gran_hooke_cohesive.cpp
+  src/pair_gran_hooke_cohesive_findings.cpp
   src/fix_wall_gran_cohesive.cpp
   src/fix_wall_gran_cohesive_region.cpp)
 target_link_libraries(grancohesiveplugin PRIVATE lammps_headers)

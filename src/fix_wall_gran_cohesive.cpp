@@ -119,9 +119,8 @@ FixWallGranCohesive::FixWallGranCohesive(LAMMPS *lmp, int narg, char **arg) :
       vshear = number("shear velocity", iarg + 2);
       wshear = 1;
       iarg += 3;
-    } else if (word == "contacts") {
-      peratom_flag = 1;
-      iarg += 1;
+    } else if (int next = common_keyword(narg, arg, iarg); next > iarg) {
+      iarg = next;
     } else if (GranCohesive::coefficient_index(word) >= 0) {
       error->all(FLERR, "{}: coefficient {} must come before the wallstyle {}", me, word,
                  style_word);
@@ -129,7 +128,8 @@ FixWallGranCohesive::FixWallGranCohesive(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "{}: one wallstyle per fix: {} after {} (use a second fix)", me, word,
                  style_word);
     } else {
-      error->all(FLERR, "{}: unknown keyword {} (expected wiggle, shear or contacts)", me, word);
+      error->all(FLERR, "{}: unknown keyword {} (expected wiggle, shear, contacts or overlap/warn)",
+                 me, word);
     }
   }
   if (wiggle && wshear) error->all(FLERR, "{}: cannot both wiggle and shear the wall", me);
@@ -150,7 +150,8 @@ FixWallGranCohesive::FixWallGranCohesive(LAMMPS *lmp, int narg, char **arg) :
 FixWallGranCohesive::FixWallGranCohesive(LAMMPS *lmp, int narg, char **arg, Derived) :
     Fix(lmp, narg, arg), wallstyle(-1), lo(-BIG), hi(BIG), cylradius(0.0), wiggle(0), wshear(0),
     axis(0), amplitude(0.0), period(0.0), wiggle_omega(0.0), vshear(0.0), time_origin(0), dt(0.0),
-    nlevels_respa(0), dashpot_on(0), friction_on(0), reduced(0), grow_callback(0)
+    nlevels_respa(0), dashpot_on(0), friction_on(0), reduced(0), natoms_checked(-1),
+    overlap_warn(GranCohesive::OVERLAP_WARN), grow_callback(0)
 {
   if (!atom->radius_flag) error->all(FLERR, "{} requires atom attribute radius", name());
 }
@@ -214,6 +215,28 @@ int FixWallGranCohesive::parse_coefficients(int narg, char **arg, int iarg,
 }
 
 /* ----------------------------------------------------------------------
+   the keywords of every style of this family, after its geometry:
+   contacts, overlap/warn fraction; returns the index after the keyword, or
+   iarg when arg[iarg] is neither
+------------------------------------------------------------------------- */
+
+int FixWallGranCohesive::common_keyword(int narg, char **arg, int iarg)
+{
+  const std::string word = arg[iarg];
+  if (word == "contacts") {
+    peratom_flag = 1;
+    return iarg + 1;
+  }
+  if (word == "overlap/warn") {
+    overlap_warn = number_of(word, narg, arg, iarg + 1);
+    if (!(overlap_warn > 0.0))
+      error->all(FLERR, "{}: overlap/warn must be > 0, got {}", name(), arg[iarg + 1]);
+    return iarg + 2;
+  }
+  return iarg;
+}
+
+/* ----------------------------------------------------------------------
    the global and per-atom outputs, once the arguments are parsed
 ------------------------------------------------------------------------- */
 
@@ -271,7 +294,32 @@ void FixWallGranCohesive::init()
   dt = update->dt;
   if (utils::strmatch(update->integrate_style, "^respa"))
     nlevels_respa = (dynamic_cast<Respa *>(update->integrate))->nlevels;
+  findings.reset();
   check_timestep();
+}
+
+/* ----------------------------------------------------------------------
+   at a check point (the same step on every rank, as the pair style's):
+   the timestep checked again when atoms arrived or left (fix pour, fix
+   deposit, delete_atoms), then what any rank's contacts found written
+------------------------------------------------------------------------- */
+
+void FixWallGranCohesive::check_point()
+{
+  if (!GranCohesive::is_check_point(lmp, update->eflag_global == update->ntimestep)) return;
+  if (atom->natoms != natoms_checked) check_timestep();
+  findings.report(world, error);
+}
+
+// a contact without a normal: left out, and an error at the check point
+void FixWallGranCohesive::no_normal(int i, const std::string &where)
+{
+  findings.error([&] {
+    const double *xi = atom->x[i];
+    return fmt::format("{} {}: atom {} has its centre {} at step {} (at {:.8g} {:.8g} {:.8g}): "
+                       "no normal",
+                       name(), id, atom->tag[i], where, update->ntimestep, xi[0], xi[1], xi[2]);
+  });
 }
 
 /* ----------------------------------------------------------------------
@@ -293,6 +341,7 @@ void FixWallGranCohesive::check_timestep()
       mass = MIN(mass, atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]]);
   double lightest = BIG;
   MPI_Allreduce(&mass, &lightest, 1, MPI_DOUBLE, MPI_MIN, world);
+  natoms_checked = atom->natoms;
   if (comm->me != 0 || lightest >= BIG) return;
   const double step = update->dt;
   double times[NDTCHECKS];    // the wall's mass is infinite: m_eff = m
@@ -372,6 +421,7 @@ void FixWallGranCohesive::post_force(int /*vflag*/)
     else
       dashpot_on ? walls<1, 0, 0>(wlo, whi, vwall) : walls<0, 0, 0>(wlo, whi, vwall);
   }
+  check_point();
 }
 
 /* ----------------------------------------------------------------------
@@ -399,11 +449,7 @@ void FixWallGranCohesive::walls(double wlo, double whi, const double vwall[3])
       const double delxy = std::sqrt(x[i][0] * x[i][0] + x[i][1] * x[i][1]);
       const double delr = cylradius - delxy;
       if (delxy == 0.0) {    // on the axis: no normal, and only a cylinder within reach cares
-        if (cylradius < reach)
-          error->one(FLERR,
-                     "Fix wall/gran/cohesive: atom {} is on the axis of the zcylinder at step {}: "
-                     "no normal",
-                     atom->tag[i], update->ntimestep);
+        if (cylradius < reach) no_normal(i, "on the axis of the zcylinder");
         continue;
       }
       del[0] = -delr / delxy * x[i][0];
@@ -420,11 +466,10 @@ void FixWallGranCohesive::walls(double wlo, double whi, const double vwall[3])
     const double rsq = PLANAR ? del[0] * del[0] + del[1] * del[1]
                               : del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
     if (!(rsq < reach * reach)) continue;
-    if (rsq == 0.0)
-      error->one(FLERR,
-                 "Fix wall/gran/cohesive: atom {} has its centre on the wall at step {}: no "
-                 "normal",
-                 atom->tag[i], update->ntimestep);
+    if (rsq == 0.0) {
+      no_normal(i, "on the wall");
+      continue;
+    }
     contact<DASHPOT, FRICTION, PLANAR>(i, del, rsq, vw);
   }
 }
@@ -454,6 +499,14 @@ void FixWallGranCohesive::contact(int i, const double del[3], double rsq, const 
   motion<S, DASHPOT, FRICTION, PLANAR>(vpair, wpair, &ia, &ja, ri, rj, dv, w);
   const Contact<S, DASHPOT, FRICTION, PLANAR> ct(d, {rsq}, ri, rj, c, dv, w);
   const double gap = ct.gap.m;
+  if (gap < -overlap_warn * radi)
+    findings.overlap([&] {
+      return fmt::format("{} {}: overlap {:.6g} of atom {} with the wall exceeds overlap/warn {} "
+                         "of its radius {:.6g} at step {} near ({:.6g} {:.6g} {:.6g}); the load "
+                         "is more than the wall's spring carries or dt is too large",
+                         name(), id, -gap, atom->tag[i], overlap_warn, radi, update->ntimestep,
+                         x[i][0], x[i][1], x[i][2]);
+    });
   const double fw[3] = {ct.f[0].m, ct.f[1].m, PLANAR ? 0.0 : ct.f[2].m};
 
   f[i][0] += fw[0];

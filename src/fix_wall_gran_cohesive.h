@@ -18,6 +18,7 @@
 #include <string>
 
 #include "pair_gran_hooke_cohesive_checks.h"
+#include "pair_gran_hooke_cohesive_findings.h"
 #include "pair_gran_hooke_cohesive_lanes.h"
 
 namespace LAMMPS_NS {
@@ -59,6 +60,7 @@ class FixWallGranCohesive : public Fix {
   double number_of(const std::string &what, int narg, char **arg, int iarg);
   int parse_coefficients(int narg, char **arg, int iarg, bool (*stop)(const char *),
                          const char *then);
+  int common_keyword(int narg, char **arg, int iarg);
   void set_outputs();
   // the contact of atom i with the wall point at x_i - del (rsq: |del|^2, gap < range
   // checked by the caller), moving at vwall: forces, torques, the global vector and the
@@ -81,12 +83,18 @@ class FixWallGranCohesive : public Fix {
   double stats[NSTATS], stats_all[NSTATS];
   int reduced;    // stats_all is the sum of this step's stats over the ranks
   GranCohesive::DtWarnings dt_warnings;    // which timestep checks are beyond their bound
-  int grow_callback;                       // the per-atom array is registered with Atom
+  bigint natoms_checked;    // atom count the timestep was checked for: insertions check anew
+  double overlap_warn;      // warn once when an overlap exceeds this fraction of R_i
+  // what the contacts found on this rank, written by rank 0 at the next check point
+  GranCohesive::Findings findings;
+  int grow_callback;    // the per-atom array is registered with Atom
 
   template <int DASHPOT, int FRICTION, int PLANAR>
   void walls(double wlo, double whi, const double vwall[3]);
   void clear_contacts();
   void check_timestep();
+  void check_point();
+  void no_normal(int i, const std::string &where);
 };
 
 }    // namespace LAMMPS_NS

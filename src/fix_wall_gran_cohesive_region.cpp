@@ -74,9 +74,8 @@ FixWallGranCohesiveRegion::FixWallGranCohesiveRegion(LAMMPS *lmp, int narg, char
 
   while (iarg < narg) {
     const std::string word = arg[iarg];
-    if (word == "contacts") {
-      peratom_flag = 1;
-      iarg += 1;
+    if (int next = common_keyword(narg, arg, iarg); next > iarg) {
+      iarg = next;
     } else if (word == "wiggle" || word == "shear") {
       error->all(FLERR,
                  "{}: keyword {} is for fix wall/gran/cohesive: move or rotate region {} instead "
@@ -88,7 +87,7 @@ FixWallGranCohesiveRegion::FixWallGranCohesiveRegion(LAMMPS *lmp, int narg, char
       error->all(FLERR, "{}: one region per fix: region {} after region {} (use a second fix)", me,
                  iarg + 1 < narg ? arg[iarg + 1] : "", idregion);
     } else {
-      error->all(FLERR, "{}: unknown keyword {} (expected contacts)", me, word);
+      error->all(FLERR, "{}: unknown keyword {} (expected contacts or overlap/warn)", me, word);
     }
   }
   set_outputs();
@@ -164,6 +163,7 @@ void FixWallGranCohesiveRegion::post_force(int /*vflag*/)
     else
       dashpot_on ? surfaces<1, 0, 0>(dynamic) : surfaces<0, 0, 0>(dynamic);
   }
+  check_point();
 }
 
 /* ----------------------------------------------------------------------
@@ -189,20 +189,24 @@ void FixWallGranCohesiveRegion::surfaces(int dynamic)
     for (int ic = 0; ic < nc; ic++) {
       const Region::Contact &rc = region->contact[ic];
       if (!(rc.r < reach)) continue;
-      if (!(rc.r > 0.0))
-        error->one(FLERR,
-                   "{}: atom {} has its centre on a surface of region {} at step {}: no normal",
-                   name(), atom->tag[i], idregion, update->ntimestep);
+      if (!(rc.r > 0.0)) {
+        no_normal(i, "on a surface of region " + idregion);
+        continue;
+      }
       const double del[3] = {rc.delx, rc.dely, rc.delz};
       double vw[3] = {0.0, 0.0, 0.0};
       if (dynamic) region->velocity_contact(vw, x[i], ic);
-      if (PLANAR && (std::fabs(del[2]) > PLANAR_TOL * rc.r || vw[2] != 0.0))
-        error->one(FLERR,
-                   "{}: in 2d, atom {} meets a surface of region {} {} at step {}: give the region "
-                   "INF z bounds (or z bounds beyond the atoms' reach) and move and rotate it in "
-                   "the xy plane only",
-                   name(), atom->tag[i], idregion,
-                   vw[2] != 0.0 ? "that moves along z" : "facing along z", update->ntimestep);
+      if (PLANAR && (std::fabs(del[2]) > PLANAR_TOL * rc.r || vw[2] != 0.0)) {
+        findings.error([&] {
+          return fmt::format(
+              "{}: in 2d, atom {} meets a surface of region {} {} at step {}: give the region "
+              "INF z bounds (or z bounds beyond the atoms' reach) and move and rotate it in "
+              "the xy plane only",
+              name(), atom->tag[i], idregion,
+              vw[2] != 0.0 ? "that moves along z" : "facing along z", update->ntimestep);
+        });
+        continue;
+      }
       // the distance the region measured (|del| of a rotated region differs by round-off)
       contact<DASHPOT, FRICTION, PLANAR>(i, del, rc.r * rc.r, vw);
     }

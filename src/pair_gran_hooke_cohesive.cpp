@@ -67,8 +67,7 @@ PairGranHookeCohesive::PairGranHookeCohesive(LAMMPS *lmp) : Pair(lmp)
   cutinit = nullptr;
   handled = nullptr;
   cutoff_min = 0.0;
-  overlap_warn = 0.25;
-  overlap_warned = 0;
+  overlap_warn = GranCohesive::OVERLAP_WARN;
   sized = terms_stale = 0;
   natoms_checked = -1;
   params = nullptr;
@@ -139,7 +138,7 @@ void PairGranHookeCohesive::allocate()
 
 void PairGranHookeCohesive::settings(int narg, char **arg)
 {
-  overlap_warn = 0.25;
+  overlap_warn = GranCohesive::OVERLAP_WARN;
   cutoff_min = 0.0;
   bool have_warn = false, have_cutoff = false;
   for (int iarg = 0; iarg < narg; iarg += 2) {
@@ -294,9 +293,7 @@ void PairGranHookeCohesive::init_style()
   update_terms();
   check_integrators();
 
-  overlap_warned = 0;
-  pending_warning.clear();
-  pending_error.clear();
+  findings.reset();
 }
 
 /* ----------------------------------------------------------------------
@@ -643,100 +640,66 @@ void PairGranHookeCohesive::unpack_reverse_comm(int n, int *list, double *buf)
 
 void PairGranHookeCohesive::check_point()
 {
-  if (neighbor->ago == 0 || eflag_global || update->ntimestep == update->laststep) {
+  if (GranCohesive::is_check_point(lmp, eflag_global)) {
     if (atom->natoms != natoms_checked) {    // inserted or removed: the lightest may be new
       take_masses();
       check_timestep();
     }
     check_radii();
-    report_pending(eflag_global);
+    // on energy steps the largest overlap goes to rank 0 for compute pair
+    findings.report(world, error, eflag_global ? &pvector[MAXOVERLAP] : nullptr);
   }
 }
 
 /* ----------------------------------------------------------------------
    what the force loop finds is kept on the rank that found it (the first of
-   each kind) and written at the next check point by report_pending(); a
+   each kind, GranCohesive::Findings) and written at the next check point; a
    coincident pair is left out until then
 ------------------------------------------------------------------------- */
 
 void PairGranHookeCohesive::record_overlap(int i, int j, double gap, double radsum)
 {
-  // threads of the /omp variant may find one at the same time: one at a time here (rare)
-#if defined(_OPENMP)
-#pragma omp critical(grancoh_record)
-#endif
-  if (!overlap_warned && pending_warning.empty()) {
+  findings.overlap([&] {
     const double *xi = atom->x[i];
-    pending_warning = fmt::format(
+    return fmt::format(
         "Pair gran/hooke/cohesive: overlap {:.6g} of atoms {} and {} exceeds overlap/warn {} of "
         "R_i + R_j = {:.6g} at step {} near ({:.6g} {:.6g} {:.6g}); the load is more than the "
         "springs carry or dt is too large",
         -gap, atom->tag[i], atom->tag[j], overlap_warn, radsum, update->ntimestep, xi[0], xi[1],
         xi[2]);
-  }
+  });
 }
 
 void PairGranHookeCohesive::record_coincident(int i, int j)
 {
-#if defined(_OPENMP)
-#pragma omp critical(grancoh_record)
-#endif
-  if (pending_error.empty()) {
+  findings.error([&] {
     const double *xi = atom->x[i];
-    pending_error = fmt::format("Pair gran/hooke/cohesive: atoms {} and {} coincide at step {} "
-                                "(at {:.8g} {:.8g} {:.8g}): their normal is undefined",
-                                atom->tag[i], atom->tag[j], update->ntimestep, xi[0], xi[1], xi[2]);
-  }
+    return fmt::format("Pair gran/hooke/cohesive: atoms {} and {} coincide at step {} "
+                       "(at {:.8g} {:.8g} {:.8g}): their normal is undefined",
+                       atom->tag[i], atom->tag[j], update->ntimestep, xi[0], xi[1], xi[2]);
+  });
 }
 
 // atoms grown (fix adapt diameter) beyond what the cutoff was sized for would lose pairs
 void PairGranHookeCohesive::check_radii()
 {
-  if (!pending_error.empty()) return;
+  if (findings.has_error()) return;
   const double *radius = atom->radius;
   const int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++) {
     const int t = type[i];
     if (handled[t] && radius[i] > maxrad[t] + growth[t]) {
-      pending_error = fmt::format(
-          "Pair gran/hooke/cohesive: atom {} of type {} has grown to radius {} at step {}, beyond "
-          "the largest radius {} the neighbor cutoff of its type was sized for: set pair_style "
-          "gran/hooke/cohesive cutoff to the largest R_i + R_j + range the run will reach",
-          atom->tag[i], t, radius[i], update->ntimestep, maxrad[t] + growth[t]);
+      findings.error([&] {
+        return fmt::format(
+            "Pair gran/hooke/cohesive: atom {} of type {} has grown to radius {} at step {}, "
+            "beyond the largest radius {} the neighbor cutoff of its type was sized for: set "
+            "pair_style gran/hooke/cohesive cutoff to the largest R_i + R_j + range the run "
+            "will reach",
+            atom->tag[i], t, radius[i], update->ntimestep, maxrad[t] + growth[t]);
+      });
       return;
     }
   }
-}
-
-/* ----------------------------------------------------------------------
-   one collective at a check point: rank 0 writes the first warning and the
-   first error any rank found (the error then stops every rank); on energy
-   steps it also takes the largest overlap to rank 0 for compute pair
-------------------------------------------------------------------------- */
-
-void PairGranHookeCohesive::report_pending(bool with_maxoverlap)
-{
-  const int me = comm->me, nprocs = comm->nprocs;
-  double found[3] = {(double) (pending_warning.empty() ? nprocs : me),
-                     (double) (pending_error.empty() ? nprocs : me),
-                     with_maxoverlap ? -pvector[MAXOVERLAP] : 0.0};
-  MPI_Allreduce(MPI_IN_PLACE, found, 3, MPI_DOUBLE, MPI_MIN, world);
-  if (with_maxoverlap) pvector[MAXOVERLAP] = me == 0 ? -found[2] : 0.0;
-
-  auto from_rank = [&](int root, std::string &text) {
-    int n = (int) text.size();
-    MPI_Bcast(&n, 1, MPI_INT, root, world);
-    text.resize(n);
-    MPI_Bcast(&text[0], n, MPI_CHAR, root, world);
-    return text;
-  };
-  if (found[0] < nprocs) {
-    const std::string text = from_rank((int) found[0], pending_warning);
-    if (me == 0) error->warning(FLERR, text);
-    overlap_warned = 1;
-    pending_warning.clear();
-  }
-  if (found[1] < nprocs) error->all(FLERR, from_rank((int) found[1], pending_error));
 }
 
 /* ----------------------------------------------------------------------

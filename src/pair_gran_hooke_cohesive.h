@@ -12,6 +12,7 @@
 #include "pair.h"
 #include "pair_gran_hooke_cohesive_checks.h"
 #include "pair_gran_hooke_cohesive_coeffs.h"
+#include "pair_gran_hooke_cohesive_findings.h"
 
 #include <utility>
 
@@ -61,21 +62,20 @@ class PairGranHookeCohesive : public Pair {
  protected:
   // user coefficients per type pair and keyword, as given or mixed; 0 means "term off"
   double **coeffs[NKEYS];
-  double *maxrad;         // largest radius of each type, present or to be inserted
-  double *minmass;        // smallest mass of each type, sets the contact period
-  double *growth;         // how far a radius of each type may grow within the cutoff
-  double **cutinit;       // cutoff of each type pair the neighbor lists were sized for
-  int *handled;           // 1 for a type this style has a type pair for (not all under hybrid)
-  double cutoff_min;      // pair_style cutoff: the smallest cutoff of every type pair
-  double overlap_warn;    // warn once when an overlap exceeds this fraction of R_i + R_j
-  int overlap_warned;
+  double *maxrad;           // largest radius of each type, present or to be inserted
+  double *minmass;          // smallest mass of each type, sets the contact period
+  double *growth;           // how far a radius of each type may grow within the cutoff
+  double **cutinit;         // cutoff of each type pair the neighbor lists were sized for
+  int *handled;             // 1 for a type this style has a type pair for (not all under hybrid)
+  double cutoff_min;        // pair_style cutoff: the smallest cutoff of every type pair
+  double overlap_warn;      // warn once when an overlap exceeds this fraction of R_i + R_j
   int sized;                // cutinit is this run's: fix adapt may not outgrow it
   int terms_stale;          // coefficients changed (fix adapt): choose terms and kernel anew
   bigint natoms_checked;    // atom count minmass was taken for: insertions take it anew
   GranCohesive::DtWarnings dt_warnings;    // which timestep checks are beyond their bound
 
-  // a warning or error found on this rank, written by rank 0 at the next check point
-  std::string pending_warning, pending_error;
+  // what the force loop found on this rank, written by rank 0 at the next check point
+  GranCohesive::Findings findings;
 
   Param *params;                              // (ntypes+1)^2 packed copy of the coefficients
   int dashpot_on, attract_on, friction_on;    // terms simulated in this run
@@ -109,7 +109,6 @@ class PairGranHookeCohesive : public Pair {
   void update_growth();
   void check_radii();
   void check_point();
-  void report_pending(bool);
   void record_overlap(int, int, double, double);
   void record_coincident(int, int);
   void dissipation_begin();

@@ -178,6 +178,25 @@ add_deck_test(deck_rank1_warning_in_log ${decks}/rank1_messages.in --np 2 --log-
   --expect "WARNING: Pair gran/hooke/cohesive: overlap 0.9 of atoms 2 and 3 exceeds overlap/warn 0.25")
 add_deck_test(deck_rank1_error_in_log ${decks}/rank1_messages.in --np 2 --log-only --var coincide 1
   --expect-error "ERROR: Pair gran/hooke/cohesive: atoms 2 and 3 coincide at step 0")
+# the walls report the same way: the warning once, the error on every rank (not an abort)
+foreach(wall plane region)
+  if(wall STREQUAL plane)
+    set(pick 0)
+    set(what "Fix wall/gran/cohesive wall")
+    set(where "on the wall")
+  else()
+    set(pick 1)
+    set(what "Fix wall/gran/cohesive/region wall")
+    set(where "on a surface of region floor")
+  endif()
+  add_deck_test(deck_wall_${wall}_rank1_warning_in_log ${decks}/wall_rank1_messages.in --np 2
+    --log-only --var region ${pick}
+    --expect "WARNING: ${what}: overlap 0.4 of atom 2 with the wall exceeds overlap/warn 0.25"
+    --expect "^Loop time")
+  add_deck_test(deck_wall_${wall}_rank1_error_in_log ${decks}/wall_rank1_messages.in --np 2
+    --log-only --var region ${pick} --var coincide 1
+    --expect-error "ERROR: ${what}: atom 2 has its centre ${where} at step 0")
+endforeach()
 add_deck_test(deck_paper_settings_are_quiet ${decks}/two_discs.in
   --expect "^Loop time" --expect "(?s)^((?!WARNING: Pair gran).)*$")
 

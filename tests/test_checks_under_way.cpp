@@ -237,6 +237,60 @@ TEST(PeriodRechecked, ParticlesDepositedIntoAnEmptyBox)
   EXPECT_EQ(count_of(text, "of the shortest contact period"), 1) << text;
 }
 
+// the walls too: nothing in the box when the run starts, the period of what fix deposit
+// inserts against the wall (m = pi/6, infinite wall mass: m_eff = m, kn 2000: period
+// 2 pi sqrt(pi / 12000) = 0.1017) checked when it arrives, once
+TEST(PeriodRechecked, WallsCheckParticlesDepositedIntoAnEmptyBox)
+{
+  for (const std::string wall : {"wall/gran/cohesive kn 2000 zplane 0 NULL",
+                                 "wall/gran/cohesive/region kn 2000 region floor"}) {
+    Lammps L;
+    L.cmds({"units lj", "atom_style sphere", "boundary p p fm", "comm_modify vel yes",
+            "region reg block -3 3 -3 3 0 30 units box", "create_box 1 reg",
+            "region floor block INF INF INF INF 0 INF side in units box", "timestep 0.0144",
+            "fix 1 all nve/sphere", "fix 2 all gravity 1.0 vector 0 0 -1", "fix wall all " + wall,
+            "region spot block -1 1 -1 1 8 9 units box",
+            "fix ins all deposit 5 1 2 12345 region spot vz -1 -1 near 1.0 attempt 100"});
+    const std::string text = logged(L, "wall_deposit", {"run 5 post no"});
+    EXPECT_NE(text.find("timestep 0.0144 is 0.142 of the wall contact's period 0.1017"),
+              std::string::npos)
+        << wall << "\n" << text;
+    EXPECT_EQ(count_of(text, "of the wall contact's period"), 1) << wall << "\n" << text;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+// the walls report what their contacts find as the pair style does: an overlap beyond
+// overlap/warn once per run, at a check point, from any rank
+
+TEST(WallFindings, OverlapBeyondOverlapWarnWarnsOncePerRun)
+{
+  for (const std::string style : {"wall/gran/cohesive", "wall/gran/cohesive/region"})
+    for (const double bound : {0.25, 0.35}) {
+      Lammps L;
+      // a disc of radius 1 held 0.3 into the wall at y = -5
+      L.cmds({"units lj", "atom_style sphere", "dimension 2", "boundary p f p",
+              "region box block -10 10 -5 5 -0.5 0.5 units box", "create_box 1 box",
+              "create_atoms 1 single 0 -4.3 0 units box", "set atom * diameter 2.0",
+              "set atom * mass 1.0", "region floor block INF INF -5 INF INF INF side in units box",
+              "fix wall all " + style + " kn 1e3" +
+                  (style == "wall/gran/cohesive" ? " yplane -5 NULL" : " region floor") +
+                  (bound == 0.25 ? "" : " overlap/warn " + num(bound)),
+              "fix hold all setforce 0 0 0", "timestep 1e-3", "thermo 5"});
+      const std::string text = logged(L, "wall_overlap", {"run 20 post no", "run 20 post no"});
+      const std::string what = "overlap 0.3 of atom 1 with the wall exceeds overlap/warn 0.25 of "
+                               "its radius 1 at step 0";
+      if (bound == 0.25) {
+        EXPECT_NE(text.find("Fix " + style + " wall: " + what), std::string::npos) << text;
+        EXPECT_EQ(count_of(text, "with the wall exceeds overlap/warn"), 2)
+            << "once in each run: " << text;
+        EXPECT_NE(text.find("at step 20 near"), std::string::npos) << "the second run: " << text;
+      } else {
+        EXPECT_EQ(text.find("exceeds overlap/warn"), std::string::npos) << text;
+      }
+    }
+}
+
 /* ---------------------------------------------------------------------- */
 // every LAMMPS unit system: the period and the relaxation time against the analytic ones
 

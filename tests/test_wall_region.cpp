@@ -673,7 +673,9 @@ TEST(Errors, NameKeywordAndValue)
       {"kn 1e3 region w wiggle z 0.1 1", "keyword wiggle is for fix wall/gran/cohesive: move or rotate region w"},
       {"kn 1e3 region w shear x 1", "keyword shear is for fix wall/gran/cohesive"},
       {"kn 1e3 region w region v", "one region per fix: region v after region w"},
-      {"kn 1e3 region w spin", "unknown keyword spin (expected contacts)"},
+      {"kn 1e3 region w spin", "unknown keyword spin (expected contacts or overlap/warn)"},
+      {"kn 1e3 region w overlap/warn 0", "overlap/warn must be > 0, got 0"},
+      {"kn 1e3 region w overlap/warn", "overlap/warn needs a value"},
   };
   for (const Bad &bad : cases) {
     Lammps L;
