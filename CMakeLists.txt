@@ -200,8 +200,10 @@ install(TARGETS grancohesiveplugin LIBRARY DESTINATION ${GRANCOH_PLUGIN_INSTALL_
 install(FILES doc/pair_gran_hooke_cohesive.rst doc/fix_wall_gran_cohesive.rst doc/fix_wall_gran_cohesive_region.rst README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples USE_SOURCE_PERMISSIONS
   PATTERN __pycache__ EXCLUDE)
-# examples/python/shearcell.py imports it from ../../tools
+# examples/python/shearcell.py and tools/stickslip.py import it from the package python/grancohesive
 install(PROGRAMS tools/stickslip.py DESTINATION ${CMAKE_INSTALL_DOCDIR}/tools)
+install(DIRECTORY python/grancohesive DESTINATION ${CMAKE_INSTALL_DOCDIR}/python
+  PATTERN __pycache__ EXCLUDE)
 # the modulefile names the plugin folder under the prefix given at install time
 install(CODE "
   set(plugin_dir \"\${CMAKE_INSTALL_PREFIX}/${GRANCOH_PLUGIN_INSTALL_DIR}\")

@@ -17,9 +17,9 @@ set(plugin_file "$<TARGET_FILE:grancohesiveplugin>")
 # TEST_TMPDIR: GoogleTest's TempDir(), one folder per program), so two suites on one machine
 # never share a path
 set(test_tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp)
-# the project's Python modules (tools/: lammps_run, stickslip ...; tests/decks: run_deck) on
-# PYTHONPATH, so that a test script imports them by name
-set(test_pythonpath "${CMAKE_SOURCE_DIR}/tools:${CMAKE_CURRENT_SOURCE_DIR}/decks")
+# the project's Python package (python/grancohesive: lammps_run, stickslip ...) and the test
+# helpers (tests/decks: run_deck) on PYTHONPATH, so that a test script imports them by name
+set(test_pythonpath "${CMAKE_SOURCE_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/decks")
 set(test_env "GRANCOH_BUILD=${CMAKE_BINARY_DIR}" "GRANCOH_LMP=${LAMMPS_BINARY_DIR}/lmp"
   "PYTHONPATH=${test_pythonpath}"
   "GRANCOH_TMP=${test_tmp}"

@@ -13,8 +13,7 @@ import shutil
 import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(TOP, "tools"))
-import lammps_run  # noqa: E402
+from grancohesive import lammps_run  # noqa: E402
 
 SKIP = 77
 

@@ -12,7 +12,7 @@ import os
 import subprocess
 import sys
 
-from lammps_run import lammps_info    # tools/, on PYTHONPATH in the tests
+from grancohesive.lammps_run import lammps_info    # python/, on PYTHONPATH in the tests
 
 SKIP = 77
 

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The energy account of in.dissipation, slip cycle by slip cycle.
 
-  examples/dissipation/balance.py LOG WALL.dat [--frames DIR] [-o PNG]
+  tools/python examples/dissipation/balance.py LOG WALL.dat [--frames DIR] [-o PNG]
 
 LOG is what in.dissipation printed (its screen output or log.lammps), WALL.dat the shear cell's
 wall stress file (${out}.wall.dat).  The slips are the events tools/stickslip.py finds in the
@@ -22,12 +22,9 @@ import argparse
 import glob
 import os
 import re
-import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(TOP, "tools"))
-import lammps_run  # noqa: E402
-import stickslip  # noqa: E402
+from grancohesive import lammps_run, stickslip  # noqa: E402
 
 COLUMNS = ("v_work", "v_wdash", "v_wfric", "v_resid")
 

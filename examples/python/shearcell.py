@@ -3,13 +3,16 @@
 module: examples/shearcell/in.shearcell run in chunks, the wall force read with numpy after
 each chunk, the slips found by tools/stickslip.py, the wall shear stress drawn into a PNG.
 
-  python3 shearcell.py [--NT 27] [--steps 240000] [--p 1e4] [--vfr 0.5] [--chunk 100]
-                       [--var NAME VALUE ...] [--plugin FILE] [--png shearcell.png]
-  mpirun -np 2 python3 shearcell.py ...
+  tools/python examples/python/shearcell.py [--NT 27] [--steps 240000] [--p 1e4] [--vfr 0.5]
+                       [--chunk 100] [--var NAME VALUE ...] [--plugin FILE] [--png shearcell.png]
+  mpirun -np 2 tools/python examples/python/shearcell.py ...
 
 --var passes any other variable of the deck (dt, mu, gammas, dim, ...).  The `lammps` module
-must be the one of the LAMMPS in use, from its source tree: either in place,
-  PYTHONPATH=/path/to/lammps/python LD_LIBRARY_PATH=/path/to/lammps/build python3 shearcell.py
+must be the one of the LAMMPS in use, from its source tree (tools/python takes the one
+tools/setup built, and this project's package python/grancohesive); with another LAMMPS either
+in place,
+  PYTHONPATH=/path/to/lammps/python:<checkout>/python LD_LIBRARY_PATH=/path/to/lammps/build \
+    python3 shearcell.py
 or installed from that folder without a package index (`pip install --no-index
 /path/to/lammps/python`, LAMMPS built with -DBUILD_SHARED_LIBS=on).  The plugin is loaded with
 `plugin load FILE` (default grancohesiveplugin.so, found through LD_LIBRARY_PATH), unless
@@ -26,8 +29,7 @@ import numpy as np
 from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR, lammps
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
-import stickslip  # noqa: E402
+from grancohesive import stickslip  # noqa: E402
 
 DECK = os.path.join(HERE, "..", "shearcell", "in.shearcell")
 

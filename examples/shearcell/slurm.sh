@@ -67,10 +67,8 @@ if [ -n "${CHAIN_PREV:-}" ]; then
 fi
 
 # the newest complete restart file of this run (a file cut short by a kill does not count)
-resume=$(/usr/bin/python3 - "$top/tools" <<'EOF'
-import sys
-sys.path.insert(0, sys.argv[1])
-import lammps_run
+resume=$(PYTHONPATH="$top/python" /usr/bin/python3 - <<'EOF'
+from grancohesive import lammps_run
 found = lammps_run.newest_restart(["shearcell.restart.1", "shearcell.restart.2"])
 print(f"{found[0]} {found[1]}" if found else "")
 EOF

@@ -2,17 +2,13 @@
 """tools/bench's tables when a section was too short to time: on a busy machine LAMMPS reports
 0 CPU time (a %CPU of 0) for a short Pair section.  The suite must report that in the table
 and never divide by it; its check of its own output must find a missing row."""
-import importlib.machinery
-import importlib.util
 import os
 import tempfile
 import unittest
 
+from grancohesive import bench
+
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-loader = importlib.machinery.SourceFileLoader("bench", os.path.join(TOP, "tools", "bench"))
-spec = importlib.util.spec_from_loader("bench", loader)
-bench = importlib.util.module_from_spec(spec)
-loader.exec_module(bench)
 
 # the end of a LAMMPS run with `timer full` whose Pair section got no CPU tick
 SCREEN = """Loop time of 0.00412 on 1 procs for 20 steps with 864 atoms

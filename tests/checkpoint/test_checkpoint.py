@@ -31,8 +31,7 @@ import shutil
 import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(TOP, "tools"))
-import lammps_run  # noqa: E402
+from grancohesive import lammps_run  # noqa: E402
 
 DECK2 = os.path.join(TOP, "examples", "shearcell", "in.shearcell")
 DECK3 = os.path.join(TOP, "examples", "shearcell", "in.shearcell3d")

@@ -17,8 +17,7 @@ import sys
 import time
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(TOP, "tools"))
-import lammps_run  # noqa: E402
+from grancohesive import lammps_run  # noqa: E402
 
 SWEEP = os.path.join(TOP, "tools", "sweep")
 DECK = os.path.join(TOP, "examples", "shearcell", "in.shearcell")

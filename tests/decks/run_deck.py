@@ -22,12 +22,8 @@ import os
 import re
 import sys
 
-TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(TOP, "tools"))
-import lammps_run  # noqa: E402
-# the thermo parser and comparison the deck checkers share and the scratch folder, also under
-# these names for the checkers that import them from here (tests/peer: by_step)
-from lammps_run import by_step, compare, scratch, thermo_rows  # noqa: E402,F401
+from grancohesive import lammps_run
+from grancohesive.lammps_run import compare, scratch, thermo_rows
 
 
 def run(deck, np, variables, workdir, log_only=False):

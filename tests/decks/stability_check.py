@@ -21,12 +21,11 @@ printed, so a test's output documents what it measured.
 """
 import argparse
 import math
-import os
 import re
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from run_deck import by_step, compare, finish, run, scratch, thermo_rows  # noqa: E402,F401
+from grancohesive.lammps_run import compare, scratch, thermo_rows
+from run_deck import finish, run
 
 TROUBLE = re.compile(r"^ERROR.*$|Lost atoms", re.MULTILINE)
 

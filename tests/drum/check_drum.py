@@ -19,8 +19,8 @@ import os
 import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-import lammps_run
-import repose
+from grancohesive import lammps_run
+from grancohesive import repose
 from run_deck import finish
 
 DECK = os.path.join(TOP, "examples", "drum", "in.drum")

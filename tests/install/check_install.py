@@ -17,14 +17,14 @@ import subprocess
 import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(TOP, "tools"))
-sys.path.insert(0, os.path.join(TOP, "tests", "decks"))
-import lammps_run  # noqa: E402
-from run_deck import compare, finish, run, scratch, thermo_rows  # noqa: E402
+from grancohesive import lammps_run  # noqa: E402
+from grancohesive.lammps_run import compare, scratch, thermo_rows  # noqa: E402
+from run_deck import finish, run  # noqa: E402
 
 PLUGIN = "grancohesiveplugin.so"
 LAYOUT = ("lib/lammps/plugins/" + PLUGIN, "share/doc/grancohesive/pair_gran_hooke_cohesive.rst",
-          "share/doc/grancohesive/fix_wall_gran_cohesive.rst", "share/doc/grancohesive/README.md", "share/doc/grancohesive/examples/shearcell/in.shearcell")
+          "share/doc/grancohesive/fix_wall_gran_cohesive.rst", "share/doc/grancohesive/README.md", "share/doc/grancohesive/examples/shearcell/in.shearcell",
+          "share/doc/grancohesive/tools/stickslip.py", "share/doc/grancohesive/python/grancohesive/stickslip.py")
 
 
 def lammps(deck, np, env, workdir):
@@ -46,6 +46,14 @@ def main():
         for path in LAYOUT:
             if not os.path.isfile(os.path.join(prefix, path)):
                 failures.append(f"not installed: <prefix>/{path}")
+        # the installed tools/stickslip.py runs with the installed package, from no PYTHONPATH
+        env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+        tool = os.path.join(prefix, "share", "doc", "grancohesive", "tools", "stickslip.py")
+        proc = subprocess.run([sys.executable, tool, "--help"], stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT, text=True, env=env, cwd=work)
+        if proc.returncode != 0 or "usage: stickslip.py" not in proc.stdout:
+            failures.append(f"the installed tools/stickslip.py --help failed (exit {proc.returncode}):\n"
+                            + proc.stdout[-2000:])
         modules = os.path.join(prefix, "share", "modulefiles", "grancohesive")
         found = sorted(os.listdir(modules)) if os.path.isdir(modules) else []
         if len(found) != 1:

@@ -20,11 +20,9 @@ import subprocess
 import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(TOP, "tools"))
-import lammps_run  # noqa: E402
-import stickslip  # noqa: E402
-sys.path.insert(0, os.path.join(TOP, "tests", "decks"))
-from run_deck import finish, in_ranges, scratch  # noqa: E402
+from grancohesive import lammps_run, stickslip  # noqa: E402
+from grancohesive.lammps_run import scratch  # noqa: E402
+from run_deck import finish, in_ranges  # noqa: E402
 
 SCRIPT = os.path.join(TOP, "examples", "python", "shearcell.py")
 NUMBER = r"([-+0-9.eE]+|nan)"

@@ -45,9 +45,7 @@ import numpy as np
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 # GRANCOH_SHEARCELL_DECK: another copy of the deck (a mutant, to see that these checks fail)
 DECK = os.environ.get("GRANCOH_SHEARCELL_DECK") or os.path.join(TOP, "examples", "shearcell", "in.shearcell")
-sys.path.insert(0, os.path.join(TOP, "tools"))
-import lammps_run  # noqa: E402
-sys.path.insert(0, os.path.join(TOP, "tests", "decks"))
+from grancohesive import lammps_run  # noqa: E402
 from run_deck import finish  # noqa: E402
 
 WRAP = """include ${deck}

@@ -11,10 +11,7 @@ import os
 import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(TOP, "tools"))
-import lammps_run  # noqa: E402
-import stickslip  # noqa: E402
-sys.path.insert(0, os.path.join(TOP, "tests", "decks"))
+from grancohesive import lammps_run, stickslip  # noqa: E402
 from run_deck import finish, in_ranges  # noqa: E402
 
 

@@ -11,10 +11,8 @@ import unittest
 import numpy as np
 
 TOOLS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools")
-sys.path.insert(0, TOOLS)
-import stickslip  # noqa: E402
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "decks"))
-from run_deck import scratch  # noqa: E402
+from grancohesive import stickslip  # noqa: E402
+from grancohesive.lammps_run import scratch  # noqa: E402
 
 
 def sawtooth(period=3.0, crit=2.5e5, drop=2.0e5, t_end=20.0, dt=0.005, ring=0.0, noise=0.0, seed=1):
@@ -244,8 +242,7 @@ class EnsembleFigures(unittest.TestCase):
     and the bars are the standard errors)."""
 
     def test_error_bars(self):
-        sys.path.insert(0, TOOLS)
-        import figures  # noqa: E402
+        from grancohesive import figures  # noqa: E402
         rows = [{"N": "729", "period": "8.0", "period_se": "0.5"}, {"N": "2209", "period": "9.0", "period_se": "nan"}]
         self.assertEqual(list(figures.error_bars(rows, "period")), [0.5, 0.0])
         self.assertIsNone(figures.error_bars([{"period": "8"}], "period"))

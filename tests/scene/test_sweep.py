@@ -8,8 +8,7 @@ import unittest
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SWEEP = os.path.join(TOP, "tools", "sweep")
 DECK = os.path.join(TOP, "examples", "shearcell", "in.shearcell")
-sys.path.insert(0, os.path.join(TOP, "tests", "decks"))
-from run_deck import scratch  # noqa: E402
+from grancohesive.lammps_run import scratch  # noqa: E402
 
 
 def sweep(folder):

@@ -21,7 +21,7 @@ import unittest
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SWEEP = os.path.join(TOP, "tools", "sweep")
 DECK = os.path.join(TOP, "examples", "shearcell", "in.shearcell")
-import lammps_run
+from grancohesive import lammps_run
 
 # long enough to be still running whatever the load (the test kills it): 30 discs
 LONG = ["--var", "NT", "5", "--set", "steps", "100000000", "--set", "thermo", "100000"]

@@ -25,10 +25,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(TOP, "tools"))
-import lammps_run  # noqa: E402
-from local_slurm import LocalSlurm, unavailable  # noqa: E402
+from grancohesive import lammps_run
+from local_slurm import LocalSlurm, unavailable
 
 SCRIPT = os.path.join(TOP, "examples", "shearcell", "slurm.sh")
 

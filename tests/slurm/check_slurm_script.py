@@ -22,7 +22,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
-import lammps_run
+from grancohesive import lammps_run
 
 SCRIPT = os.path.join(TOP, "examples", "shearcell", "slurm.sh")
 NOTE = "NOTE: in.shearcell: snapevery = 100000: snapshots left out: "

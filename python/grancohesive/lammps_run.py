@@ -1,10 +1,7 @@
 """One way to run LAMMPS for the tools (sweep, accuracy, bench) and the tests, and one way to
 read and compare the thermo tables it prints.
 
-Import it from tools/ or tests/ with tools/ on sys.path:
-
-    sys.path.insert(0, os.path.join(TOP, "tools"))
-    import lammps_run
+    from grancohesive import lammps_run      (python/ of the checkout on PYTHONPATH)
 
 Running (tools/lmp: the host LAMMPS with this project's plugin, tools/setup built it):
   command(deck, variables, np=1, log=, echo=, screen=, args=, lmp=)  the command line:
@@ -37,7 +34,8 @@ import struct
 import subprocess
 import tempfile
 
-TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# the checkout: python/grancohesive/ of it holds this file
+TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 LMP = os.path.join(TOP, "tools", "lmp")
 DEFAULT_LAMMPS = "20250204"    # the version tools/lmp and tools/setup default to
 
