@@ -63,9 +63,8 @@ import os
 import re
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "decks"))
-from run_deck import finish, run, thermo_rows    # noqa: E402
-from stability_check import by_step              # noqa: E402
+from grancohesive.lammps_run import by_step, thermo_rows
+from run_deck import finish, run
 
 GRAN_STYLES = ("gran/hooke", "gran/hooke/history", "gran/hertz/history")
 DROP = ("dump", "dump_modify", "undump", "write_dump", "restart", "write_restart")
