@@ -440,7 +440,7 @@ void FixWallGranCohesive::walls(double wlo, double whi, const double vwall[3])
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double radi = radius[i], reach = radi + range;
+    const double radi = radius[i], reach = GranCohesive::contact_reach<1>(radi, range);
 
     // del: from the nearest point of the wall to the atom
     double del[3] = {0.0, 0.0, 0.0};

@@ -19,6 +19,7 @@
 #include "fix_wall_gran_cohesive_region.h"
 
 #include "pair_gran_hooke_cohesive_coeffs.h"
+#include "pair_gran_hooke_cohesive_law.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -184,7 +185,7 @@ void FixWallGranCohesiveRegion::surfaces(int dynamic)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     if (!region->match(x[i][0], x[i][1], x[i][2])) continue;
-    const double reach = radius[i] + range;
+    const double reach = GranCohesive::contact_reach<1>(radius[i], range);
     const int nc = region->surface(x[i][0], x[i][1], x[i][2], reach);
     for (int ic = 0; ic < nc; ic++) {
       const Region::Contact &rc = region->contact[ic];

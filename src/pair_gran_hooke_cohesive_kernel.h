@@ -325,7 +325,7 @@ void PairGranHookeCohesive::scalar_rows(const Rows &rows, Sink &sink)
       const Param &p = prow[type[j]];
       const double radj = radius[j], radsum = radi + radj;
       double del[3], rsq;
-      if (!within<PLANAR>(xi, x[j], ATTRACT ? radsum + p.range : radsum, del, rsq)) continue;
+      if (!within<PLANAR>(xi, x[j], contact_reach<ATTRACT>(radsum, p.range), del, rsq)) continue;
       if (rsq <= COINCIDENT * COINCIDENT * radsum * radsum) {
         record_coincident(i, j);    // no normal: the pair is left out
         continue;
@@ -492,7 +492,8 @@ void PairGranHookeCohesive::packed_rows(const Rows &rows)
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double radj = radius[j];
-      const double reach = radi + radj + (ATTRACT ? (uni ? uni->range : prow[type[j]].range) : 0.0);
+      const double reach = contact_reach<ATTRACT>(
+          radi + radj, ATTRACT ? (uni ? uni->range : prow[type[j]].range) : 0.0);
       double del[3], rsq;
       if (!within<PLANAR>(xi, x[j], reach, del, rsq)) continue;
       if (!uni) bp[n] = prow + type[j];
