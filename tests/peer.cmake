@@ -64,3 +64,29 @@ add_peer_deck(walls_granregion_box ${peer_examples}/granregion/in.granregion.box
   --steps 4000 --thermo 100 --meff ${meff_d1})
 add_peer_deck(walls_granregion_funnel ${peer_examples}/granregion/in.granregion.funnel --walls
   --steps 12000 --thermo 500 --meff "0.5*v_density*4/3*PI*(0.5*(v_rlo+v_rhi))^3")
+
+# examples/granular/in.pour.drum: 2000 spheres of each of two types poured into a drum (a z
+# cylinder and a bottom plane, fix wall/gran/region granular on rotating regions, fix balance),
+# at step 2000 delete_atoms (of a dynamic group last updated at step 0, in the empty box: it
+# deletes none), a lid, gravity turned to -y and the drum rotating (rotate v_theta) for 3000
+# steps.  Its pair_style granular (hertz/material with tsuji damping and mindlin; type
+# 2 jkr with rolling and twisting) and walls (hertz/material) have no classic numbers to map:
+# both sides take the Hookean law with the coefficients below (--hooke, --wall-hooke), the rest
+# of the deck as LAMMPS wrote it but 500 spheres of each type (--pour), so that the chaos step
+# comes after the lid and the gravity switch (with the deck's 2000, at step 1400, before them).
+# kn 1e4: the pour's impacts (speed sqrt(2 g 50) = 32) then overlap a sphere of the mean size
+# (d 0.75) 0.15 into the wall and 0.105 into another, against 0.13 and 0.11 for the deck's
+# Hertzian contact (E 1e5, poisson 0.3).  gamman: the deck's restitution (tsuji: 0.2 between
+# spheres, 0.1 against the walls) for the linear dashpot, gamman = 2 zeta sqrt(kn meff), zeta =
+# -ln e / sqrt(pi^2 + ln^2 e), at the mean size (meff m/2 between spheres, m at a wall).
+# xt 1.0 and mu 0.5: the deck's mindlin xgammat and mu.  Rolling, twisting and the JKR adhesion
+# are left out (ours has none; with range 0 no attraction either), and the walls' friction is off
+# as for the other peer_walls decks (the torque's lever).  With it off the rotation exerts no
+# force: the drum's cylinder and planes turn about their own axis and normal.
+set(drum_kn 1e4)
+set(drum_meff "0.5*4/3*PI*0.375^3")
+add_peer_deck(walls_drum ${peer_examples}/granular/in.pour.drum --walls --steps 5000 --thermo 100
+  --pour 500
+  --hooke ${drum_kn} "2*(-ln(0.2)/sqrt(PI^2+ln(0.2)^2))*sqrt(${drum_kn}*${drum_meff})" 1.0 0.5
+  --wall-hooke ${drum_kn} "2*(-ln(0.1)/sqrt(PI^2+ln(0.1)^2))*sqrt(${drum_kn}*2*${drum_meff})"
+  1.0 0.5)

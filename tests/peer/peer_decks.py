@@ -128,20 +128,48 @@ def mapping(style, args, meff, prefix="peer", friction=True, what="pair_style"):
 
 
 WALL_FIXES = ("wall/gran", "wall/gran/region")
+# the first word of a wall fix's geometry, after its contact model
+WALL_STYLES = ("region", "xplane", "yplane", "zplane", "zcylinder")
 
 
-def wall_fix(words, variant, meff_wall, friction):
+def hooke_mapping(hooke, prefix="peer", friction=True):
+    """Variable definitions (prefix_kn, _gn, _xt, _gs, _mu) for the Hookean coefficients
+    given as formulas (KN, GAMMAN, XT, MU: --hooke, --wall-hooke), for a deck whose
+    pair_style granular or fix wall/gran(/region) granular has no classic numbers to map;
+    without friction the tangential terms are 0."""
+    kn, gn, xt, xmu = (f"({h})" for h in hooke)
+    if not friction:
+        xt, xmu = "0", "0"
+    return [f"variable {prefix}_kn equal {kn}",
+            f"variable {prefix}_gn equal {gn}",
+            f"variable {prefix}_xt equal {xt}",
+            f"variable {prefix}_gs equal v_{prefix}_xt*v_{prefix}_gn",
+            f"variable {prefix}_mu equal {xmu}"]
+
+
+def wall_fix(words, variant, meff_wall, friction, wall_hooke=None, dropped=None):
     """A deck's fix wall/gran or wall/gran/region line (words) with its classic style
-    replaced: variable definitions and the new fix command"""
+    replaced (or its granular models, by the Hookean coefficients wall_hooke): variable
+    definitions and the new fix command; the granular models left out go to dropped"""
     fid, group, fstyle, gstyle = words[1:5]
-    coeffs = words[5:11]
-    rest = words[11:]
-    if len(coeffs) < 6:
-        raise SystemExit(f"peer_decks.py: cannot map fix {' '.join(words[1:])}")
-    if rest and rest[0] == "limit_damping":
-        rest = rest[1:]
     prefix = "peer_w_" + re.sub(r"\W", "_", fid)
-    out = mapping("gran/" + gstyle, coeffs, meff_wall, prefix, friction, f"fix {fid} {fstyle}")
+    if gstyle == "granular":
+        at = next((k for k in range(5, len(words)) if words[k] in WALL_STYLES), None)
+        if wall_hooke is None or at is None:
+            raise SystemExit(f"peer_decks.py: cannot map fix {' '.join(words[1:])}"
+                             + ("" if wall_hooke else ": a granular wall needs --wall-hooke"))
+        if dropped is not None:
+            dropped.append(f"fix {fid}: " + " ".join(words[5:at]))
+        out = hooke_mapping(wall_hooke, prefix, friction)
+        rest = words[at:]
+    else:
+        coeffs = words[5:11]
+        rest = words[11:]
+        if len(coeffs) < 6:
+            raise SystemExit(f"peer_decks.py: cannot map fix {' '.join(words[1:])}")
+        if rest and rest[0] == "limit_damping":
+            rest = rest[1:]
+        out = mapping("gran/" + gstyle, coeffs, meff_wall, prefix, friction, f"fix {fid} {fstyle}")
     vals = {key: (f"$(v_{prefix}_{key}*(1+2.220446049250313e-16))" if variant == "granular-ulp"
                   else f"$(v_{prefix}_{key})") for key in ("kn", "gn", "gs", "xt", "mu")}
     if variant == "ours":
@@ -169,13 +197,17 @@ YARDSTICKS = ["granular-skin", "granular-ulp"]
 
 
 def rewrite(cmds, variant, deckdir, steps, thermo, meff, skin_factor, walls=False,
-            meff_wall=None, wall_friction=False):
+            meff_wall=None, wall_friction=False, hooke=None, wall_hooke=None, pour=None,
+            dropped=None):
     """The deck's commands for one variant (ours, granular, granular-skin, granular-ulp);
-    with walls, its fix wall/gran and wall/gran/region lines too."""
+    with walls, its fix wall/gran and wall/gran/region lines too.  A pair_style granular
+    takes the Hookean coefficients hooke (KN, GAMMAN, XT, MU formulas), its walls with
+    granular models wall_hooke; each fix pour inserts pour particles (None: the deck's
+    number).  The granular models left out are listed in dropped."""
     style, coeffs = STYLES["ours" if variant == "ours" else "granular"]
     coeffs = coeffs.format(**(ULP if variant == "granular-ulp" else EXACT))
     out = ["plugin load grancohesiveplugin.so"] if variant == "ours" else []
-    hybrid, left, replaced, skin, nwalls = False, steps, False, False, 0
+    hybrid, granular, left, replaced, skin, nwalls = False, False, steps, False, False, 0
     for cmd in cmds:
         words = cmd.split()
         name = words[0]
@@ -192,20 +224,35 @@ def rewrite(cmds, variant, deckdir, steps, thermo, meff, skin_factor, walls=Fals
             # six arguments and limit_damping: anything more is another sub-style of hybrid
             if len(gran) > 8 or (len(gran) == 8 and gran[7] != "limit_damping"):
                 raise SystemExit(f"peer_decks.py: more than one granular pair style: {cmd}")
-            out += mapping(gran[0], gran[1:], meff)
+            if gran[0] == "granular":
+                # its models (hertz/material, jkr, mindlin, rolling, twisting, ...) have no
+                # classic numbers to map: the Hookean law with the coefficients given
+                if hybrid or hooke is None:
+                    raise SystemExit(f"peer_decks.py: {cmd}: pair_style granular needs --hooke"
+                                     + (", and not under hybrid" if hybrid else ""))
+                out += hooke_mapping(hooke)
+            else:
+                out += mapping(gran[0], gran[1:], meff)
+            granular = gran[0] == "granular"
             out.append(f"pair_style hybrid {style}" if hybrid else f"pair_style {style}")
             replaced = True
             continue
         if name == "pair_coeff" and replaced:
+            if granular and dropped is not None:
+                dropped.append(cmd)
             if hybrid:
                 out.append(f"pair_coeff {words[1]} {words[2]} {style} {coeffs}")
             else:
                 out.append(f"pair_coeff {words[1]} {words[2]} {coeffs}")
             continue
         if walls and name == "fix" and len(words) > 4 and words[3] in WALL_FIXES:
-            out += wall_fix(words, variant, meff_wall or f"2*({meff})", wall_friction)
+            out += wall_fix(words, variant, meff_wall or f"2*({meff})", wall_friction,
+                            wall_hooke, dropped)
             nwalls += 1
             continue
+        if pour is not None and name == "fix" and len(words) > 4 and words[3] == "pour":
+            words[4] = str(pour)
+            cmd = " ".join(words)
         if name == "neighbor" and variant == "granular-skin":
             out.append(f"neighbor $({skin_factor}*{formula(words[1])}) {' '.join(words[2:])}")
             skin = True
@@ -266,6 +313,9 @@ def main():
     ap.add_argument("--walls", action="store_true")
     ap.add_argument("--meff-wall")
     ap.add_argument("--wall-friction", action="store_true")
+    ap.add_argument("--hooke", nargs=4, metavar=("KN", "GAMMAN", "XT", "MU"))
+    ap.add_argument("--wall-hooke", nargs=4, metavar=("KN", "GAMMAN", "XT", "MU"))
+    ap.add_argument("--pour", type=int)
     args = ap.parse_args()
 
     deck = os.path.abspath(args.deck)
@@ -275,8 +325,10 @@ def main():
     for variant in VARIANTS:
         work = os.path.join(os.path.abspath(args.workdir), variant)
         os.makedirs(work, exist_ok=True)
+        dropped = []
         text = rewrite(cmds, variant, os.path.dirname(deck), args.steps, args.thermo, args.meff,
-                       args.skin_factor, args.walls, args.meff_wall, args.wall_friction)
+                       args.skin_factor, args.walls, args.meff_wall, args.wall_friction,
+                       args.hooke, args.wall_hooke, args.pour, dropped)
         path = os.path.join(work, "in." + os.path.basename(deck).removeprefix("in.") + "." + variant)
         with open(path, "w") as f:
             f.write(text)
@@ -340,7 +392,8 @@ def main():
                "worst_all_rows": {v: max(diffs[v]) for v in others},
                "atoms_end": ref[steps[-1]].get("Atoms"),
                "walls": ("ours, " + ("with" if args.wall_friction else "without") + " friction")
-               if args.walls else "the deck's"}
+               if args.walls else "the deck's",
+               "granular_models_replaced": dropped}
     with open(os.path.join(args.workdir, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
     return finish(failures)
