@@ -164,7 +164,7 @@ add_deck_test(deck_dissipation_snapshots_left_out ${CMAKE_SOURCE_DIR}/examples/d
   --expect "NOTE: in.dissipation: heatsnap = 100: heat snapshots left out" --expect-files "*.png" 0)
 
 # each area of the project registers its own tests in a file of its own
-foreach(area scene checkpoint crosscheck stability bench install python peer slurm drum pytest)
+foreach(area scene checkpoint crosscheck stability bench install python peer slurm drum pytest harness)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake OPTIONAL)
 endforeach()
 

@@ -1,0 +1,31 @@
+# LAMMPS's own harness for pair styles (unittest/force-styles' test_pair_style): label harness.
+# Each YAML file of tests/harness/ (reference forces, energies and stresses in LAMMPS's format)
+# is run for the plain style (run 0 and a 4-step run, newton on and off, restart without
+# pair_coeff, nofdotr, write_data/read_data, extract) and for the /omp style (4 threads).
+# tools/setup builds test_pair_style into the LAMMPS build folder; when it is not there (a
+# LAMMPS configured without -DENABLE_TESTING=on), or the harness skips a sub-test for want of a
+# style or package, run_harness.py says so and the test is reported as skipped.  What the
+# harness cannot check for this style, and why: doc/testing.md, "LAMMPS's harness".
+set(GRANCOH_TEST_PAIR_STYLE "${LAMMPS_BINARY_DIR}/test_pair_style" CACHE FILEPATH
+  "LAMMPS's test_pair_style (unittest/force-styles) for the harness tests")
+set(harness_dir ${CMAKE_CURRENT_SOURCE_DIR}/harness)
+file(GLOB harness_yamls RELATIVE ${harness_dir} CONFIGURE_DEPENDS ${harness_dir}/*.yaml)
+foreach(yaml ${harness_yamls})
+  get_filename_component(case ${yaml} NAME_WE)
+  # the first sub-test must run and pass; the extract tests go with it
+  foreach(variant plain omp)
+    if(variant STREQUAL "plain")
+      set(subtests plain extract)
+    else()
+      set(subtests omp extract_omp)
+    endif()
+    set(name harness_${case}_${variant})
+    # each test in a folder of its own: the harness writes its restart and data files there
+    file(MAKE_DIRECTORY ${test_tmp}/${name})
+    add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} ${harness_dir}/run_harness.py
+      ${GRANCOH_TEST_PAIR_STYLE} ${harness_dir}/${yaml} ${harness_dir} ${subtests}
+      WORKING_DIRECTORY ${test_tmp}/${name})
+    set_tests_properties(${name} PROPERTIES LABELS harness SKIP_RETURN_CODE 77 TIMEOUT 600
+      ENVIRONMENT "${test_env};LAMMPS_PLUGIN_PATH=$<TARGET_FILE_DIR:grancohesiveplugin>;OMP_PROC_BIND=false;OMP_NUM_THREADS=1")
+  endforeach()
+endforeach()
