@@ -393,15 +393,9 @@ def by_cell(rows):
     return sorted(cells.items(), key=lambda kv: kv[1][0]["atoms"])
 
 
-def main(args):
-    counts = read(args.counts)
-    timed = read(args.timed)
-    if not counts:
-        print(f"scaling model: no counts in {args.counts}")
-        return 1
+def counts_section(counts):
+    """The counts of LAMMPS's output against the lattice's."""
     md = []
-
-    # ---- counts against the lattice ----
     rows = []
     for r in counts:
         nt, nz, P = int(r["NT"]), int(r["NZ"]), int(r["ranks"])
@@ -424,8 +418,14 @@ def main(args):
                      "Nghost ave / max / min", "lattice count of ghosts on that grid",
                      "ghosts per local atom", "neighbours per atom (half list)", "list builds",
                      "memory per rank MB (max)", "memory total MB"], rows))
+    return md
 
-    # ---- the surface law: runs on 2 ranks and more (1 rank: a slab, ghosts on 4 faces) ----
+
+def surface_section(counts):
+    """The surface law G = a n^(2/3) + b fitted to the runs on 2 to 16 ranks (1 rank: a slab,
+    ghosts on 4 faces), checked against the larger runs and the lattice at 64 to 1024 ranks,
+    and the shell law's rc_eff: (md, (a, b), far, (rc_ave, rc_max))."""
+    md = []
     pts = [r for r in counts if 2 <= r["ranks"] <= 16]
     n = np.array([r["nlocal_ave"] for r in pts])
     g = np.array([r["nghost_ave"] for r in pts])
@@ -459,7 +459,13 @@ def main(args):
               f"{100 * resf.min():+.0f} % to {100 * resf.max():+.0f} %.  Shell law (cubic "
               f"sub-domain, ghosts on six faces, density {DENSITY:.4f}) fitted to those lattice "
               f"counts: rc_eff = {rc_ave:.2f} (ave), {rc_max:.2f} (max, the slowest rank).\n")
+    return md, (a, b), far, (rc_ave, rc_max)
 
+
+def far_section(far, ab, rcs):
+    """The lattice at 64, 256 and 1024 ranks against the surface fit and the shell law."""
+    (a, b), (rc_ave, rc_max) = ab, rcs
+    md = []
     rows = []
     for c, P, nn in far:
         if P not in (64, 256, 1024):
@@ -476,13 +482,12 @@ def main(args):
                      "lattice ghosts ave / max", "surface fit G", "shell law ave / max",
                      "Nlocal max / ave", "messages per step (fwd + rev)",
                      "ghosts of a 32-rank node block: default / compact"], rows))
+    return md
 
-    # ---- parameters from the timed runs ----
-    one = [r for r in timed if r["ranks"] == 1]
-    two = [r for r in timed if r["ranks"] == 2]
-    if not one:
-        print("scaling model: no 1-rank rows in the timed CSV")
-        return 1
+
+def serial_section(one):
+    """The serial cost of the 1-rank timed runs and the model built on it: (md, model)."""
+    md = []
     points, prow = [], []
     for cell, rs in by_cell(one):
         N, steps = rs[0]["atoms"], rs[0]["steps"]
@@ -510,8 +515,12 @@ def main(args):
               f"fixed cost per step (t0 of t0 + c n through the two smallest cells) "
               f"{1e6 * serial.fixed():.0f} us; largest cell {1e9 * big[1] / big[0]:.0f} ns per "
               f"atom-step and {1e9 * big[2]:.0f} ns per ghost-step.\n")
+    return md, model
 
-    # ---- the check at 2 ranks ----
+
+def two_rank_section(one, two, model):
+    """The model at 1 and 2 ranks against the timed runs."""
+    md = []
     crow = []
     for cell, rs2 in by_cell(two):
         rs1 = [r for r in one if r["cell"] == cell]
@@ -541,8 +550,12 @@ def main(args):
                          "all but Comm, CPU per rank (ratio)", "model: compute",
                          "Comm CPU (2 ranks: least - most)", "model: pack / halo",
                          "wall", "model: step"], crow))
+    return md
 
-    # ---- the check against the quiet 2-rank measurement of doc/performance.md ----
+
+def pack3d_section(args):
+    """The model against the quiet 1- and 2-rank runs of doc/performance.md."""
+    md = []
     pack = read(getattr(args, "pack3d", None))
     p1 = [r for r in pack if r["ranks"] == 1]
     p2 = [r for r in pack if r["ranks"] == 2]
@@ -572,8 +585,12 @@ def main(args):
                   f"runs in {os.path.basename(args.pack3d)}; {msgs} messages and "
                   f"{COLLECTIVES} allreduces per step at {1e6 * SHM['alpha']:.1f} us, "
                   f"{BYTES_PER_GHOST} B per ghost at {SHM['beta'] / 1e9:.0f} GB/s.)\n")
+    return md
 
-    # ---- strong scaling ----
+
+def strong_section(model):
+    """Strong scaling of the cells (model): (md, curves)."""
+    md = []
     curves, srows = {}, []
     for cell, N, label in CELLS:
         c = Cell(*(int(v) for v in cell.split("x")))
@@ -590,7 +607,12 @@ def main(args):
     md.append("\n### Strong scaling (model, 32 ranks per node)\n")
     md.append(table(["cell", "network", "ranks", "atoms per rank", "us per step", "speedup",
                      "efficiency %", "halo share %"], srows))
+    return md, curves
 
+
+def halo_half_section(curves):
+    """Where the halo exchange first takes half of the step or more (model)."""
+    md = []
     xrows = []
     for cell, N, label in CELLS:
         row = [label]
@@ -614,8 +636,12 @@ def main(args):
     md.append("\n### Where the halo exchange first takes half of the step or more (model)\n")
     md.append(table(["cell"] + [f"{net}: first power of 2 (halo share); interpolated"
                                 for net in list(NETWORKS) + ["HDR, compact node blocks (twolevel)"]], xrows))
+    return md
 
-    # ---- weak scaling ----
+
+def weak_section(model, rc_max):
+    """Weak scaling (model): (md, wcurves)."""
+    md = []
     wrows, wcurves = [], {}
     for nn in WEAK:
         cube = Cubes(nn, rc_max)
@@ -627,14 +653,25 @@ def main(args):
                          + [fmt_us(model.time(cube, 1024, net))])
     md.append("\n### Weak scaling (model): efficiency t(1) / t(P) in %, fixed atoms per rank\n")
     md.append(table(["atoms per rank", "network", "2", "32", "64", "256", "1024", "us per step at 1024"], wrows))
+    return md, wcurves
 
+
+def crossover_section(model, rc_max):
+    """Atoms per rank below which the halo takes more than a share of the step (model)."""
+    md = []
     zrows = []
     for net in NETWORKS:
         for P in (64, 1024):
             zrows.append([net, P] + [f"{model.crossover_n(rc_max, net, P, frac=f):.0f}" for f in (0.5, 0.3)])
     md.append("\n### Atoms per rank below which the halo takes more than a share of the step (model, cubes)\n")
     md.append(table(["network", "ranks", "halo 50 %", "halo 30 %"], zrows))
+    return md
 
+
+def sensitivity_section(model, rc_max):
+    """The crossovers and the weak-scaling efficiency at 1024 ranks with other networks,
+    placements and node sizes (model)."""
+    md = []
     vrows = []
     variants = [("InfiniBand HDR", 32, True, (1, 1), "cart", "as above (LAMMPS's default map cart)"),
                 ("InfiniBand HDR", 32, True, (1, 1), "twolevel", "compact node blocks (processors grid twolevel)"),
@@ -657,7 +694,12 @@ def main(args):
     md.append("\n### Sensitivity (model, cubes, 1024 ranks)\n")
     md.append(table(["network", "variant", "atoms per rank for halo 50 %", "for halo 30 %",
                      "weak-scaling efficiency at 2000 per rank %"], vrows))
+    return md
 
+
+def parts_section(model, rc_max):
+    """The parts of a step at 1024 ranks (model)."""
+    md = []
     prow = []
     for nn in (500, 2000, 10000):
         for net in NETWORKS:
@@ -667,15 +709,38 @@ def main(args):
     md.append("\n### The parts of a step at 1024 ranks (model, us)\n")
     md.append(table(["atoms per rank", "network", "compute", "pack/unpack", "latency", "bytes",
                      "ghosts per rank"], prow))
+    return md
 
+
+def main(args):
+    counts = read(args.counts)
+    timed = read(args.timed)
+    if not counts:
+        print(f"scaling model: no counts in {args.counts}")
+        return 1
+    md = counts_section(counts)
+    more, ab, far, rcs = surface_section(counts)
+    md += more + far_section(far, ab, rcs)
+    one = [r for r in timed if r["ranks"] == 1]
+    two = [r for r in timed if r["ranks"] == 2]
+    if not one:
+        print("scaling model: no 1-rank rows in the timed CSV")
+        return 1
+    more, model = serial_section(one)
+    md += more + two_rank_section(one, two, model) + pack3d_section(args)
+    more, curves = strong_section(model)
+    md += more + halo_half_section(curves)
+    rc_max = rcs[1]
+    more, wcurves = weak_section(model, rc_max)
+    md += more + crossover_section(model, rc_max) + sensitivity_section(model, rc_max)
+    md += parts_section(model, rc_max)
     os.makedirs(os.path.dirname(os.path.abspath(args.tables)), exist_ok=True)
     with open(args.tables, "w") as fh:
         fh.write("\n".join(md))
     print("\n".join(md))
     if args.figures:
-        figures(args.figures, counts, (a, b), (rc_ave, rc_max), far, curves, wcurves)
+        figures(args.figures, counts, ab, rcs, far, curves, wcurves)
     return 0
-
 
 def figures(folder, counts, ab, rcs, far, curves, wcurves):
     import matplotlib
