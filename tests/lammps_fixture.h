@@ -139,6 +139,27 @@ inline void two_particles(Lammps &L, int dim, double ri, double rj, const Vec &x
   L.cmd("pair_style gran/hooke/cohesive");
 }
 
+// two spheres of radius 1 at a gap (default: overlapping by 0.1), ready for a pair_coeff
+inline void pair_setup(Lammps &L, double gap = -0.1)
+{
+  two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {2.0 + gap, 0, 0});
+}
+
+// two discs of radius 0.5 and mass 1, overlapping by 0.01, types 1 and 2, in 2d, integrated
+inline void two_discs_2d(Lammps &L, const std::string &newton = "on")
+{
+  two_particles(L, 2, 0.5, 0.5, {0, 0, 0}, {0.99, 0, 0}, newton, 2);
+  L.cmds({"set atom 2 type 2", "fix 1 all nve/sphere disc", "timestep 1e-4"});
+}
+
+// how often what occurs in text (a warning in a log, say)
+inline int count_of(const std::string &text, const std::string &what)
+{
+  int n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) n++;
+  return n;
+}
+
 }    // namespace grancoh_test
 
 #endif

@@ -1,11 +1,15 @@
 // The bookkeeping around the force law, each case as the user scenario a slip would hurt: the
 // mixing of every keyword, pairs at exactly delta = range and exactly touching, ghost pairs
-// under newton off and `newton off on`, the global vector across ranks, each warning just
-// above and just below its threshold, restart and data files to the last digit, cutoffs of
-// very unequal radii, single() with each combination of terms, and coefficient sets that
-// differ in one keyword only.  tools/mutate (doc/testing.md) found these gaps.
+// under newton off and `newton off on`, the global vector across ranks and what it counts,
+// cutoffs of very unequal radii, single() with each combination of terms (and pair_write),
+// coefficient sets that differ in one keyword only, terms that are off touching nothing.
+// tools/mutate (doc/testing.md) found most of these gaps.  Input checks: test_input; files:
+// test_files; warnings: test_warnings.
 #include "reference_model.h"
 
+#include "comm.h"
+
+#include <regex>
 #include <tuple>
 
 using namespace grancoh_test;
@@ -36,13 +40,6 @@ Stats run_path(Lammps &L, Path path)
 void expect_vec(const Vec &got, const Vec &want, double tol, const std::string &what)
 {
   for (int k = 0; k < 3; k++) EXPECT_NEAR(got[k], want[k], tol) << what << " component " << k;
-}
-
-int count_of(const std::string &text, const std::string &what)
-{
-  int n = 0;
-  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) n++;
-  return n;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -230,161 +227,6 @@ TEST(Terms, HalfAFrictionNeedsNoGhostVelocities)
 }
 
 /* ---------------------------------------------------------------------- */
-// Warnings, each just above and just below its threshold
-
-TEST(Warnings, TimestepJustAboveAndJustBelowTheLimit)
-{
-  // type 1 holds masses 1 and 5, type 2 mass 3; the stiff 1 2 pair has the shortest period,
-  // from m_eff = 1 * 3 / (1 + 3) of the lightest particles of each type
-  Lammps L;
-  two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {5, 0, 0}, "on", 2);
-  L.cmds({"create_atoms 2 single 0 5 0 units box", "set atom 3 diameter 2.0", "set atom 2 mass 5.0",
-          "set atom 3 mass 3.0", "pair_coeff 1 1 kn 1e3", "pair_coeff 2 2 kn 1e3", "pair_coeff 1 2 kn 1e5"});
-  const double period = 2 * M_PI * std::sqrt(0.75 / 1e5);
-  const std::string above = logged(L, "dt_above", {"timestep " + num(0.101 * period), "run 0 post no"});
-  EXPECT_NE(above.find("is 0.101 of the shortest contact period"), std::string::npos) << above;
-  EXPECT_NE(above.find("(types 1 2, kn 100000, lightest mass 1)"), std::string::npos) << above;
-  const std::string below = logged(L, "dt_below", {"timestep " + num(0.099 * period), "run 0 post no"});
-  EXPECT_EQ(below.find("WARNING: Pair gran/hooke/cohesive: timestep"), std::string::npos) << below;
-}
-
-TEST(Warnings, RelaxationTimesJustAboveAndJustBelow)
-{
-  struct Case {
-    std::string coeff, name, term;
-  };
-  for (const Case &c : {Case{"gamman 100", "gamman", "dashpot"}, Case{"gammas 100 mu 0.5", "gammas", "shear friction"}}) {
-    Lammps L;    // m_eff = 0.5: relaxation time 0.005
-    two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {5, 0, 0});
-    L.cmd("pair_coeff * * kn 1 " + c.coeff);
-    const std::string above = logged(L, c.name + "_above", {"timestep 0.00505", "run 0 post no"});
-    EXPECT_NE(above.find("exceeds the relaxation time m_eff/" + c.name + " = 0.005 of types 1 1: the " +
-                         c.term + " is integrated unstably"),
-              std::string::npos)
-        << above;
-    const std::string below = logged(L, c.name + "_below", {"timestep 0.00495", "run 0 post no"});
-    EXPECT_EQ(below.find("relaxation time"), std::string::npos) << below;
-  }
-}
-
-TEST(Warnings, OverlapJustBeyondTheLimitOnAPackedStep)
-{
-  // atoms 1 2 overlap by exactly overlap/warn (R_i + R_j) = 0.5: quiet; atoms 3 4 overlap by
-  // 0.49 at step 0 and, atom 4 moved by fix move, 0.51 at step 1, a packed step
-  Lammps L;
-  two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {1.5, 0, 0});
-  L.cmds({"create_atoms 1 single 0 5 0 units box", "create_atoms 1 single 1.51 5 0 units box",
-          "set atom 3*4 diameter 2.0", "set atom 3*4 mass 1.0", "group moved id 4",
-          "fix m moved move linear -20 0 0", "timestep 0.001"});
-  set_motion(L, 1, {0, 0.5, 0}, {0, 0, 0});
-  L.cmd("pair_coeff * * kn 1e3 gammas 10 mu 0.5");
-  const std::string text = logged(L, "overlap_limit", {"thermo_style custom step", "run 1 post no"});
-  EXPECT_EQ(count_of(text, "exceeds overlap/warn"), 1) << text;
-  EXPECT_NE(text.find("overlap 0.51 of atoms 3 and 4 exceeds overlap/warn 0.25"), std::string::npos) << text;
-  EXPECT_NE(text.find("at step 1"), std::string::npos) << text;
-}
-
-TEST(Warnings, DeepOverlapWarnsOnceEachRun)
-{
-  Lammps L;    // rebuilt every step: a check point at each
-  two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {1.2, 0, 0});
-  L.cmds({"pair_coeff * * kn 1e3", "neigh_modify every 1 delay 0 check no"});
-  const std::string first = logged(L, "once_1", {"run 3 post no"});
-  EXPECT_EQ(count_of(first, "exceeds overlap/warn"), 1) << first;
-  const std::string second = logged(L, "once_2", {"run 2 post no"});
-  EXPECT_EQ(count_of(second, "exceeds overlap/warn"), 1) << "a new run warns again: " << second;
-}
-
-TEST(Errors, AtomsMeetingExactlyOnAPackedStep)
-{
-  Lammps L;    // 0.002 - 2 * 0.001 is exactly 0: the atoms coincide at step 1
-  two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {0.002, 0, 0});
-  L.cmds({"group moved id 2", "fix m moved move linear -2 0 0", "timestep 0.001",
-          "pair_coeff * * kn 1e3 gammas 10 mu 0.5", "thermo_style custom step"});
-  const std::string msg = L.error_of("run 1 post no");
-  EXPECT_NE(msg.find("coincide at step 1"), std::string::npos) << msg;
-}
-
-/* ---------------------------------------------------------------------- */
-// Restart and data files carry every setting to the last digit
-
-const std::vector<std::string> MANY_DIGITS = {
-    "pair_coeff 1 1 kn 1234.5678901234567 gamman 0.12345678901234567 range 0.012345678901234567 "
-    "gammas 23.456789012345678 mu 0.34567890123456789",
-    "pair_coeff 2 2 kn 2345.6789012345678 gamman 0.23456789012345678 range 0.023456789012345678 "
-    "gammas 34.567890123456789 mu 0.45678901234567891",
-    "pair_coeff 1 2 kn 3456.7890123456789 gamman 0.34567890123456789 range 0.034567890123456789 "
-    "gammas 45.678901234567891 mu 0.56789012345678912"};
-
-std::vector<double> all_coeffs(Lammps &L)
-{
-  std::vector<double> out;
-  for (const char *key : {"kn", "gamman", "range", "gammas", "mu"}) {
-    int dim = 0;
-    auto **c = static_cast<double **>(L.lmp->force->pair->extract(key, dim));
-    for (int i = 1; i <= 2; i++)
-      for (int j = 1; j <= 2; j++) out.push_back(c[i][j]);
-  }
-  return out;
-}
-
-// atoms 1 (type 1) and 2 (type 2) overlapping by 0.15 (R_i + R_j)
-void two_types(Lammps &L)
-{
-  two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {1.7, 0, 0}, "on", 2);
-  L.cmd("set atom 2 type 2");
-}
-
-TEST(Files, RestartKeepsEverySettingToTheLastDigit)
-{
-  const std::string file = testing::TempDir() + "full_precision.restart";
-  const double warn = 0.12345678901234568, cutoff = 4.3210987654321;
-  std::vector<double> before;
-  {
-    Lammps L;
-    two_types(L);
-    L.cmd("pair_style gran/hooke/cohesive overlap/warn " + num(warn) + " cutoff " + num(cutoff));
-    L.cmds(MANY_DIGITS);
-    const std::string text = logged(L, "restart_before", {"run 0 post no"});
-    ASSERT_NE(text.find("exceeds overlap/warn " + num(warn).substr(0, 8)), std::string::npos) << text;
-    EXPECT_EQ(L.lmp->force->pair->cutforce, cutoff);
-    before = all_coeffs(L);
-    L.cmd("write_restart " + file);
-  }
-  Lammps L;
-  L.cmds({"read_restart " + file, "comm_modify vel yes"});
-  const std::string text = logged(L, "restart_after", {"run 0 post no"});
-  EXPECT_NE(text.find("exceeds overlap/warn " + num(warn).substr(0, 8)), std::string::npos)
-      << "overlap/warn from the file: " << text;
-  EXPECT_EQ(L.lmp->force->pair->cutforce, cutoff) << "cutoff from the file";
-  const std::vector<double> after = all_coeffs(L);
-  for (size_t k = 0; k < before.size(); k++) EXPECT_EQ(after[k], before[k]) << "coefficient " << k;
-  std::remove(file.c_str());
-}
-
-TEST(Files, DataFileKeepsEveryCoefficientToTheLastDigit)
-{
-  for (const std::string mode : {"ii", "ij"}) {
-    const std::string file = testing::TempDir() + "full_precision_" + mode + ".data";
-    std::vector<double> before;
-    {
-      Lammps L;
-      two_types(L);
-      L.cmds({MANY_DIGITS[0], MANY_DIGITS[1]});
-      if (mode == "ij") L.cmd(MANY_DIGITS[2]);    // pair ii would lose a pair set by hand
-      L.cmds({"run 0 post no", "write_data " + file + " pair " + mode});
-      before = all_coeffs(L);
-    }
-    Lammps L;
-    L.cmds({"units lj", "atom_style sphere", "atom_modify map array", "boundary f f f",
-            "comm_modify vel yes", "pair_style gran/hooke/cohesive", "read_data " + file, "run 0 post no"});
-    const std::vector<double> after = all_coeffs(L);
-    for (size_t k = 0; k < before.size(); k++) EXPECT_EQ(after[k], before[k]) << "pair " << mode << " coefficient " << k;
-    std::remove(file.c_str());
-  }
-}
-
-/* ---------------------------------------------------------------------- */
 // Cutoffs: the neighbor skin (0.3 in lj units) hides a wrong cutoff when the radii are alike
 
 TEST(Cutoffs, GrainAndFineParticle)
@@ -491,6 +333,126 @@ TEST(Broadcast, TypesThatDifferInOneKeyword)
         EXPECT_EQ(t[PACKED][i][k], t[SCALAR][i][k]) << "keyword " << key << " torque " << i + 1;
       }
   }
+}
+
+/* ---------------------------------------------------------------------- */
+// the style's other bookkeeping: the global vector, group/group, mixing, terms off
+
+TEST(Style, FrictionOffTouchesNoTorque)
+{
+  Lammps L;
+  pair_setup(L);
+  set_motion(L, 1, {0, 1, 0}, {0, 0, 3});
+  L.cmds({"pair_coeff * * kn 1e3 gamman 10 range 0.05 gammas 30", "run 0 post no"});    // mu absent
+  EXPECT_EQ(L.torque(1)[2], 0.0);
+  EXPECT_EQ(L.force(1)[1], 0.0);
+}
+
+TEST(Style, GlobalVectorCountsPairsZonesOverlapAndPower)
+{
+  Lammps L;
+  two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {1.9, 0, 0});
+  L.cmds({"create_atoms 1 single -2.03 0 0 units box", "set atom 3 diameter 2.0", "set atom 3 mass 1.0"});
+  set_motion(L, 1, {0.5, 0.2, 0}, {0, 0, 0});    // v_n = -0.5 against atom 2, v_t = 0.2
+  const Coeffs c{1e3, 10.0, 0.05, 30.0, 0.5};
+  L.cmds({c.pair_coeff(), "compute pp all pair gran/hooke/cohesive",
+          "thermo_style custom step c_pp[1] c_pp[2] c_pp[3] c_pp[4] c_pp[5]", "run 0 post no"});
+  auto *pp = L.lmp->modify->get_compute_by_id("pp");
+  pp->compute_vector();
+  const double *v = pp->vector;
+  EXPECT_EQ(v[0], 2.0) << "pairs 1-2 (overlap) and 1-3 (attraction)";
+  EXPECT_EQ(v[1], 1.0) << "one pair in the attraction zone";
+  EXPECT_NEAR(v[2], 0.1, 1e-12) << "largest overlap";
+  // dashpot: gamman v_n^2 for both pairs; pair 1-3 has v_n = +0.5 too (atom 1 moves away from 3)
+  EXPECT_NEAR(v[3], 10.0 * 0.25 * 2, 1e-9);
+  // friction: |F_t| |v_t| with F_t = gammas |v_t| below the cap, for both pairs
+  EXPECT_NEAR(v[4], 2 * 30.0 * 0.2 * 0.2, 1e-9);
+}
+
+TEST(Style, GroupGroupSeesTheNormalForces)
+{
+  Lammps L;
+  two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {1.9, 0, 0});
+  L.cmds({"create_atoms 1 single -1.2 1.6 0 units box", "set atom 3 diameter 2.0", "set atom 3 mass 1.0"});
+  set_motion(L, 1, {0.5, 0.2, 0}, {0, 0, 0});
+  L.cmds({"pair_coeff * * kn 1e3 gamman 10 range 0.05", "group a id 1", "group b id 2 3",
+          "compute gg a group/group b", "compute pe all pe", "thermo_style custom step c_gg c_pe",
+          "run 0 post no"});
+  auto *gg = L.lmp->modify->get_compute_by_id("gg");
+  const double energy = gg->compute_scalar();
+  gg->compute_vector();
+  const Vec f1 = L.force(1);
+  ASSERT_GT(norm(f1), 10.0);
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(gg->vector[k], f1[k], 1e-9) << k;
+  EXPECT_NEAR(energy, L.scalar("pe"), 1e-9);    // every pair involves atom 1
+}
+
+TEST(Style, UnsetPairsMixGeometrically)
+{
+  Lammps L;
+  L.cmds({"units lj", "atom_style sphere", "atom_modify map array", "boundary f f f", "comm_modify vel yes",
+          "region box block -5 5 -5 5 -5 5", "create_box 2 box", "create_atoms 1 single 0 0 0 units box",
+          "create_atoms 2 single 1.9 0 0 units box", "set atom * diameter 2.0", "set atom * mass 1.0",
+          "pair_style gran/hooke/cohesive", "pair_coeff 1 1 kn 1e3 range 0.05",
+          "pair_coeff 2 2 kn 4e3 gamman 7", "run 0 post no"});
+  int dim = 0;
+  auto **kn = static_cast<double **>(L.lmp->force->pair->extract("kn", dim));
+  auto **gn = static_cast<double **>(L.lmp->force->pair->extract("gamman", dim));
+  auto **rg = static_cast<double **>(L.lmp->force->pair->extract("range", dim));
+  EXPECT_DOUBLE_EQ(kn[1][2], 2e3);
+  EXPECT_EQ(gn[1][2], 0.0) << "a term off for one type is off for the pair";
+  EXPECT_EQ(rg[1][2], 0.0);
+  EXPECT_NEAR(L.force(1)[0], -2e3 * 0.1, 1e-9);
+}
+
+/* ---------------------------------------------------------------------- */
+// pair_write evaluates single() for the first two atoms
+
+TEST(PairWrite, NeedsTwoAtoms)
+{
+  Lammps L;
+  L.cmds({"units lj", "atom_style sphere", "boundary f f f", "region box block -10 10 -10 10 -10 10",
+          "create_box 1 box", "create_atoms 1 single 0 0 0 units box", "pair_style gran/hooke/cohesive",
+          "pair_coeff * * kn 1e3 range 0.1", "run 0 post no"});
+  const std::string msg =
+      L.error_of("pair_write 1 1 10 r 0.5 1.05 " + testing::TempDir() + "one.table GRANCOH");
+  EXPECT_NE(msg.find("single() needs atoms 0 and 1, this rank has 1"), std::string::npos) << msg;
+}
+
+TEST(PairWrite, TwoAtomsGiveTheSpringAndTheAttraction)
+{
+  Lammps L;
+  two_particles(L, 3, 0.5, 0.5, {0, 0, 0}, {3, 0, 0});
+  L.cmds({"pair_coeff * * kn 1e3 range 0.1", "run 0 post no"});
+  const std::string file = testing::TempDir() + "two.table";
+  std::remove(file.c_str());    // pair_write appends
+  L.cmd("pair_write 1 1 3 r 0.9 1.05 " + file + " GRANCOH");
+  // r = 0.9 and 0.975: overlaps 0.1 and 0.025 push apart with kn overlap; r = 1.05: a gap
+  // 0.05 within the range pulls with kn gap
+  const std::string text = read_file(file);
+  std::regex row(R"(\n\s*(\d)\s+(\S+)\s+(\S+)\s+(\S+))");
+  std::vector<double> force;
+  for (std::sregex_iterator it(text.begin(), text.end(), row), end; it != end; ++it)
+    force.push_back(std::atof((*it)[4].str().c_str()));
+  ASSERT_EQ(force.size(), 3u) << text;
+  EXPECT_NEAR(force[0], 100.0, 1e-9) << text;
+  EXPECT_NEAR(force[1], 25.0, 1e-9) << text;
+  EXPECT_NEAR(force[2], -50.0, 1e-9) << text;
+}
+
+/* ---------------------------------------------------------------------- */
+// the two slips: cutoff of a type pair from both radii, the coincident-atom threshold
+
+TEST(Slips, CutoffOfATypePairCoversBothRadii)
+{
+  // the smaller particle has the lower type: 0.3 + 1.0 apart minus 0.05 is a contact, which a
+  // cutoff of twice type 1's radius (0.6 + skin 0.1) would never list
+  Lammps L;
+  two_particles(L, 3, 0.3, 1.0, {0, 0, 0}, {1.25, 0, 0}, "on", 2);
+  L.cmds({"set atom 2 type 2", "neighbor 0.1 bin", "pair_coeff * * kn 1e3", "run 0 post no"});
+  EXPECT_DOUBLE_EQ(std::sqrt(L.lmp->force->pair->cutsq[1][2]), 1.3);
+  EXPECT_NEAR(L.force(1)[0], -50.0, 1e-9);
+  EXPECT_NEAR(L.force(2)[0], 50.0, 1e-9);
 }
 
 }    // namespace

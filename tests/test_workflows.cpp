@@ -1,6 +1,7 @@
 // The style in the LAMMPS workflows users combine it with: particles inserted into an empty box
-// (fix pour, fix deposit), fix adapt of every coefficient, neighbor multi with collections,
-// pair_modify settings, and the input mistakes a user makes (special bonds: test_special_bonds).
+// (fix pour, fix deposit), fix adapt of every coefficient, growing particles, neighbor multi
+// with collections, pair_style hybrid.  (Special bonds: test_special_bonds; fix pair and
+// hybrid with two instances: test_dissipation.)
 #include "reference_model.h"
 
 #include "error.h"
@@ -341,97 +342,16 @@ TEST(NeighborMulti, CollectionsFindEveryPair)
   }
 }
 
-
-/* ---------------------------------------------------------------------- */
-// input a user gets wrong, and pair_modify settings
-
-void two_discs(Lammps &L) { two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {1.9, 0, 0}); }
-
-TEST(Input, RepeatedKeywordsAreErrors)
+TEST(Style, WorksAsAHybridSubStyle)
 {
-  Lammps L;
-  two_discs(L);
-  EXPECT_NE(L.error_of("pair_coeff * * kn 5e6 kn 1e6").find("pair_coeff keyword kn given twice"),
-            std::string::npos);
-  EXPECT_NE(L.error_of("pair_style gran/hooke/cohesive overlap/warn 0.3 overlap/warn 0.2")
-                .find("pair_style keyword overlap/warn given twice"),
-            std::string::npos);
-  EXPECT_NE(L.error_of("pair_style gran/hooke/cohesive cutoff 3 cutoff 4")
-                .find("pair_style keyword cutoff given twice"),
-            std::string::npos);
-  EXPECT_NE(L.error_of("pair_style gran/hooke/cohesive cutoff -1").find("cutoff must be >= 0, got -1"),
-            std::string::npos);
-}
-
-TEST(Input, ReissuedPairStyleStartsFromTheDefaults)
-{
-  // an overlap of 0.6 is 0.3 of R_i + R_j: quiet with overlap/warn 0.5, warned with the default
-  Lammps L;
-  two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {1.4, 0, 0});
-  L.cmds({"pair_style gran/hooke/cohesive overlap/warn 0.5", "pair_coeff * * kn 1e3"});
-  EXPECT_EQ(logged(L, "quiet", {"run 0 post no"}).find("exceeds overlap/warn"), std::string::npos);
-  L.cmd("pair_style gran/hooke/cohesive");
-  const std::string text = logged(L, "warned", {"run 0 post no"});
-  EXPECT_NE(text.find("overlap 0.6 of atoms 1 and 2 exceeds overlap/warn 0.25"), std::string::npos)
-      << text;
-}
-
-TEST(Input, PairModifySettings)
-{
-  {
-    Lammps L;    // arithmetic mixing of a pair that needs mixing
-    two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {1.9, 0, 0}, "on", 2);
-    L.cmds({"pair_coeff 1 1 kn 1e3", "pair_coeff 2 2 kn 2e3", "pair_modify mix arithmetic"});
-    EXPECT_NE(L.error_of("run 0 post no")
-                  .find("pair_modify mix arithmetic is not supported (only geometric): set types 1 2"),
-              std::string::npos);
-  }
-  {
-    Lammps L;    // with every pair set, no mixing happens: allowed
-    two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {1.9, 0, 0}, "on", 2);
-    L.cmds({"pair_coeff * * kn 1e3", "pair_modify mix arithmetic"});
-    EXPECT_EQ(L.error_of("run 0 post no"), "");
-  }
-  {
-    Lammps L;
-    two_discs(L);
-    L.cmds({"pair_coeff * * kn 1e3", "pair_modify tail yes"});
-    EXPECT_NE(L.error_of("run 0 post no").find("pair_modify tail yes is not supported"),
-              std::string::npos);
-  }
-  {
-    Lammps L;    // shift: a warning, and the energy unchanged (already zero at the cutoff)
-    two_discs(L);
-    L.cmds({"pair_coeff * * kn 1e3 range 0.05", "pair_modify shift yes",
-            "thermo_style custom step pe", "thermo_modify norm no"});
-    const std::string text = logged(L, "shift", {"run 0 post no"});
-    EXPECT_NE(text.find("pair_modify shift yes changes nothing"), std::string::npos) << text;
-    EXPECT_NEAR(L.pe(), 0.5 * 1e3 * (0.01 - 0.0025), 1e-9);
-  }
-}
-
-TEST(Input, RangeBeyondTheBox)
-{
-  Lammps L;
-  L.cmds({"units lj", "atom_style sphere", "boundary p p p", "region box block 0 6 0 6 0 6",
-          "create_box 1 box", "create_atoms 1 single 1 1 1", "pair_style gran/hooke/cohesive",
-          "pair_coeff * * kn 1e3 range 7"});
-  const std::string msg = L.error_of("run 0 post no");
-  EXPECT_NE(msg.find("range 7 of types 1 1 is not shorter than the box (6)"), std::string::npos) << msg;
-}
-
-TEST(Input, ShearFrictionFasterThanTheTimestep)
-{
-  // m_eff / gammas = 0.5 / 1e4 = 5e-5 < dt = 1e-4: warned; gammas 1e3 (5e-4): quiet
-  for (double gammas : {1e4, 1e3}) {
-    Lammps L;
-    two_discs(L);
-    L.cmds({"pair_coeff * * kn 1e3 gammas " + num(gammas) + " mu 0.5", "timestep 1e-4"});
-    const std::string text = logged(L, "gammas" + num(gammas), {"run 0 post no"});
-    const bool warned = text.find("exceeds the relaxation time m_eff/gammas = 5e-05 of types 1 1: "
-                                  "the shear friction is integrated unstably") != std::string::npos;
-    EXPECT_EQ(warned, gammas > 5e3) << text;
-  }
+  Lammps L;    // type 2, the last type, is not ours: init must not rely on it
+  two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {1.9, 0, 0}, "on", 2);
+  L.cmds({"create_atoms 2 single 0 1.5 0 units box", "set atom 3 diameter 2.0", "set atom 3 mass 1.0",
+          "pair_style hybrid gran/hooke/cohesive zero 3.0",
+          "pair_coeff 1 1 gran/hooke/cohesive kn 1e3 gamman 10", "pair_coeff 1 2 zero",
+          "pair_coeff 2 2 zero", "run 0 post no"});
+  EXPECT_NEAR(L.force(1)[0], -100.0, 1e-9);
+  EXPECT_NEAR(L.force(1)[1], 0.0, 1e-12) << "the 1-2 pair belongs to pair zero";
 }
 
 }    // namespace

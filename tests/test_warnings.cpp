@@ -1,10 +1,11 @@
-// What changes once a run is under way is held to the checks pair_coeff makes: coefficients
-// set by fix adapt keep pair_coeff's bounds; the contact period and the relaxation times are
-// checked again after every change and when particles arrive (fix pour, fix deposit), with
-// LAMMPS's unit conversion in every unit system; single() (pair_write) refuses to read atoms
-// that are not there.  Also the two slips no other test caught: a type pair's cutoff from one
-// type's radius, and the threshold below which two atoms coincide.
-#include "lammps_fixture.h"
+// What a run reports: the warnings and errors the style finds once a run is under way, each
+// just above and just below its threshold, from any rank, once per run.  The timestep against
+// the contact period and the relaxation times, checked again after every change (fix adapt)
+// and when particles arrive (fix pour, fix deposit), with LAMMPS's unit conversion in every
+// unit system; deep overlaps; coincident atoms; the walls' reports through the same code.  A
+// new warning or run-time error goes here (its deck-level twin, -screen none on 2 ranks:
+// tests/decks/rank1_messages.in, wall_rank1_messages.in).
+#include "reference_model.h"
 
 #include "neighbor.h"
 
@@ -15,151 +16,106 @@ using namespace grancoh_test;
 
 namespace {
 
-int count_of(const std::string &text, const std::string &what)
-{
-  int n = 0;
-  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) n++;
-  return n;
-}
-
-// two discs of radius 0.5 and mass 1, overlapping by 0.01, types 1 and 2, in 2d
-void two_discs(Lammps &L, const std::string &newton = "on")
-{
-  two_particles(L, 2, 0.5, 0.5, {0, 0, 0}, {0.99, 0, 0}, newton, 2);
-  L.cmds({"set atom 2 type 2", "fix 1 all nve/sphere disc", "timestep 1e-4"});
-}
-
 /* ---------------------------------------------------------------------- */
-// fix adapt: pair_coeff's bounds, for every keyword, also when a ramp crosses zero
+// Warnings, each just above and just below its threshold
 
-TEST(AdaptBounds, EveryKeywordKeepsPairCoeffsBound)
+TEST(Warnings, TimestepJustAboveAndJustBelowTheLimit)
+{
+  // type 1 holds masses 1 and 5, type 2 mass 3; the stiff 1 2 pair has the shortest period,
+  // from m_eff = 1 * 3 / (1 + 3) of the lightest particles of each type
+  Lammps L;
+  two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {5, 0, 0}, "on", 2);
+  L.cmds({"create_atoms 2 single 0 5 0 units box", "set atom 3 diameter 2.0", "set atom 2 mass 5.0",
+          "set atom 3 mass 3.0", "pair_coeff 1 1 kn 1e3", "pair_coeff 2 2 kn 1e3", "pair_coeff 1 2 kn 1e5"});
+  const double period = 2 * M_PI * std::sqrt(0.75 / 1e5);
+  const std::string above = logged(L, "dt_above", {"timestep " + num(0.101 * period), "run 0 post no"});
+  EXPECT_NE(above.find("is 0.101 of the shortest contact period"), std::string::npos) << above;
+  EXPECT_NE(above.find("(types 1 2, kn 100000, lightest mass 1)"), std::string::npos) << above;
+  const std::string below = logged(L, "dt_below", {"timestep " + num(0.099 * period), "run 0 post no"});
+  EXPECT_EQ(below.find("WARNING: Pair gran/hooke/cohesive: timestep"), std::string::npos) << below;
+}
+
+TEST(Warnings, RelaxationTimesJustAboveAndJustBelow)
 {
   struct Case {
-    std::string key, value, printed, bound;
+    std::string coeff, name, term;
   };
-  for (const Case &c : {Case{"kn", "-1e4", "-10000", "> 0"}, Case{"kn", "0", "0", "> 0"},
-                        Case{"gamman", "-5", "-5", ">= 0"}, Case{"range", "-0.01", "-0.01", ">= 0"},
-                        Case{"gammas", "-3", "-3", ">= 0"}, Case{"mu", "-0.5", "-0.5", ">= 0"}}) {
-    Lammps L;
-    two_discs(L);
-    L.cmds({"pair_coeff * * kn 1e4 gamman 10 range 0.02 gammas 5 mu 0.5", "variable v equal " + c.value,
-            "fix ad all adapt 1 pair gran/hooke/cohesive " + c.key + " 1 2 v_v"});
-    const std::string msg = L.error_of("run 3 post no");
-    EXPECT_NE(msg.find(c.key + " of types 1 2 is " + c.printed + " at step 0"), std::string::npos)
-        << c.key << " " << c.value << ": " << msg;
-    EXPECT_NE(msg.find("it must be " + c.bound), std::string::npos) << msg;
+  for (const Case &c : {Case{"gamman 100", "gamman", "dashpot"}, Case{"gammas 100 mu 0.5", "gammas", "shear friction"}}) {
+    Lammps L;    // m_eff = 0.5: relaxation time 0.005
+    two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {5, 0, 0});
+    L.cmd("pair_coeff * * kn 1 " + c.coeff);
+    const std::string above = logged(L, c.name + "_above", {"timestep 0.00505", "run 0 post no"});
+    EXPECT_NE(above.find("exceeds the relaxation time m_eff/" + c.name + " = 0.005 of types 1 1: the " +
+                         c.term + " is integrated unstably"),
+              std::string::npos)
+        << above;
+    const std::string below = logged(L, c.name + "_below", {"timestep 0.00495", "run 0 post no"});
+    EXPECT_EQ(below.find("relaxation time"), std::string::npos) << below;
   }
 }
 
-TEST(AdaptBounds, RampCrossingZeroStopsAtTheStepItCrosses)
+TEST(Warnings, OverlapJustBeyondTheLimitOnAPackedStep)
 {
-  // gamman = 10 - step: negative from step 11 on, an anti-dashpot for one type pair only
+  // atoms 1 2 overlap by exactly overlap/warn (R_i + R_j) = 0.5: quiet; atoms 3 4 overlap by
+  // 0.49 at step 0 and, atom 4 moved by fix move, 0.51 at step 1, a packed step
   Lammps L;
-  two_discs(L);
-  L.cmds({"pair_coeff 1 1 kn 1e4 gamman 10", "pair_coeff 2 2 kn 1e4 gamman 10",
-          "pair_coeff 1 2 kn 1e4 gamman 10", "variable v equal 10-step",
-          "fix ad all adapt 1 pair gran/hooke/cohesive gamman 1 2 v_v"});
-  const std::string msg = L.error_of("run 50 post no");
-  EXPECT_NE(msg.find("gamman of types 1 2 is -1 at step 11"), std::string::npos) << msg;
-  EXPECT_EQ(L.lmp->update->ntimestep, 11) << "stopped at once";
+  two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {1.5, 0, 0});
+  L.cmds({"create_atoms 1 single 0 5 0 units box", "create_atoms 1 single 1.51 5 0 units box",
+          "set atom 3*4 diameter 2.0", "set atom 3*4 mass 1.0", "group moved id 4",
+          "fix m moved move linear -20 0 0", "timestep 0.001"});
+  set_motion(L, 1, {0, 0.5, 0}, {0, 0, 0});
+  L.cmd("pair_coeff * * kn 1e3 gammas 10 mu 0.5");
+  const std::string text = logged(L, "overlap_limit", {"thermo_style custom step", "run 1 post no"});
+  EXPECT_EQ(count_of(text, "exceeds overlap/warn"), 1) << text;
+  EXPECT_NE(text.find("overlap 0.51 of atoms 3 and 4 exceeds overlap/warn 0.25"), std::string::npos) << text;
+  EXPECT_NE(text.find("at step 1"), std::string::npos) << text;
 }
 
-TEST(AdaptBounds, MixedPairNamesTheTypeItMixesFrom)
+TEST(Warnings, DeepOverlapWarnsOnceEachRun)
 {
-  // 1 2 is never set: mixed from 1 1 and 2 2, where fix adapt put a negative mu
-  Lammps L;
-  two_discs(L);
-  L.cmds({"pair_coeff 1 1 kn 1e4 gammas 5 mu 0.5", "pair_coeff 2 2 kn 1e4 gammas 5 mu 0.5",
-          "variable v equal -0.1", "fix ad all adapt 1 pair gran/hooke/cohesive mu 2 2 v_v"});
-  const std::string msg = L.error_of("run 2 post no");
-  EXPECT_NE(msg.find("mu of types 2 2 is -0.1"), std::string::npos) << msg;
+  Lammps L;    // rebuilt every step: a check point at each
+  two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {1.2, 0, 0});
+  L.cmds({"pair_coeff * * kn 1e3", "neigh_modify every 1 delay 0 check no"});
+  const std::string first = logged(L, "once_1", {"run 3 post no"});
+  EXPECT_EQ(count_of(first, "exceeds overlap/warn"), 1) << first;
+  const std::string second = logged(L, "once_2", {"run 2 post no"});
+  EXPECT_EQ(count_of(second, "exceeds overlap/warn"), 1) << "a new run warns again: " << second;
 }
 
-TEST(AdaptBounds, AllowedValuesRunOn)
+TEST(Errors, AtomsMeetingExactlyOnAPackedStep)
 {
-  // 0 switches a term off, as in pair_coeff: no error
-  Lammps L;
-  two_discs(L);
-  L.cmds({"pair_coeff * * kn 1e4 gamman 10 range 0.02 gammas 5 mu 0.5", "variable z equal 0",
-          "fix ad all adapt 1 pair gran/hooke/cohesive gamman * * v_z",
-          "fix ad2 all adapt 1 pair gran/hooke/cohesive range * * v_z"});
-  EXPECT_EQ(L.error_of("run 3 post no"), "");
+  Lammps L;    // 0.002 - 2 * 0.001 is exactly 0: the atoms coincide at step 1
+  two_particles(L, 3, 1.0, 1.0, {0, 0, 0}, {0.002, 0, 0});
+  L.cmds({"group moved id 2", "fix m moved move linear -2 0 0", "timestep 0.001",
+          "pair_coeff * * kn 1e3 gammas 10 mu 0.5", "thermo_style custom step"});
+  const std::string msg = L.error_of("run 1 post no");
+  EXPECT_NE(msg.find("coincide at step 1"), std::string::npos) << msg;
 }
 
-TEST(AdaptBounds, RestartFileWithAValueOutOfBounds)
+TEST(Style, CoincidentParticlesAreReported)
 {
-  // a restart file whose gamman was changed on disk to a negative value: read_restart takes
-  // it, the next run refuses it
-  const std::string file = testing::TempDir() + "negative.restart";
-  const double gamman = 12.345678901234567;
-  {
-    Lammps L;
-    two_discs(L);
-    L.cmds({"pair_coeff * * kn 1e4 gamman " + num(gamman), "run 0 post no", "write_restart " + file});
-  }
-  std::string bytes = read_file(file);
-  const std::string was(reinterpret_cast<const char *>(&gamman), sizeof gamman);
-  const double negative = -gamman;
-  const std::string now(reinterpret_cast<const char *>(&negative), sizeof negative);
-  size_t at = 0;
-  int hits = 0;
-  while ((at = bytes.find(was, at)) != std::string::npos) bytes.replace(at, was.size(), now), hits++;
-  ASSERT_GT(hits, 0) << "gamman is stored in the file";
-  std::ofstream(file, std::ios::binary) << bytes;
   Lammps L;
-  L.cmds({"read_restart " + file, "comm_modify vel yes"});
+  two_particles(L, 3, 1.0, 1.0, {1, 1, 1}, {1, 1, 1});
+  L.cmd("pair_coeff * * kn 1e3");
   const std::string msg = L.error_of("run 0 post no");
-  EXPECT_NE(msg.find("gamman of types 1 1 is -12.345678901234567"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("atoms 1 and 2 coincide"), std::string::npos) << msg;
 }
 
-// a restart file of the style as written, and its settings' head (tag, layout, coefficients)
-std::string tagged_restart(const std::string &file)
+TEST(Slips, CoincidentBelowOneInTenToTheTenOfTheRadiiOnly)
 {
-  Lammps L;
-  two_discs(L);
-  L.cmds({"pair_coeff * * kn 1e4 gamman 7.5", "run 0 post no", "write_restart " + file});
-  return read_file(file);
-}
-
-std::string head_of(int layout, int ncoeffs)
-{
-  const int head[3] = {0x484f4347, layout, ncoeffs};
-  return std::string(reinterpret_cast<const char *>(head), sizeof head);
-}
-
-void write_bytes(const std::string &file, const std::string &bytes)
-{
-  std::ofstream(file, std::ios::binary) << bytes;
-}
-
-TEST(RestartLayout, AnotherLayoutIsAnError)
-{
-  const std::string file = testing::TempDir() + "layout.restart";
-  std::string bytes = tagged_restart(file);
-  const size_t at = bytes.find(head_of(2, 5));
-  ASSERT_NE(at, std::string::npos) << "the head is in the file";
-  for (const auto &other : {head_of(3, 5), head_of(2, 6)}) {
-    write_bytes(file, bytes.substr(0, at) + other + bytes.substr(at + other.size()));
+  // 1e-12 (R_i + R_j) apart: coincident; 1e-8 apart: a defined normal and the full spring
+  for (double d : {1e-12, 1e-8}) {
     Lammps L;
-    const std::string msg = L.error_of("read_restart " + file);
-    EXPECT_NE(msg.find("the restart file has layout"), std::string::npos) << msg;
+    two_particles(L, 3, 0.5, 0.5, {0, 0, 0}, {d, 0, 0});
+    L.cmd("pair_coeff * * kn 1e3");
+    const std::string msg = L.error_of("run 0 post no");
+    if (d < 1e-10) {
+      EXPECT_NE(msg.find("atoms 1 and 2 coincide"), std::string::npos) << d << ": " << msg;
+    } else {
+      EXPECT_EQ(msg, "") << d;
+      EXPECT_NEAR(L.force(2)[0], 1e3 * (1.0 - d), 1e-6) << d;
+    }
   }
-}
-
-TEST(RestartLayout, UntaggedFilesOfTheFirstLayoutAreRead)
-{
-  // a file of version 0.1: the same settings and coefficients without the head
-  const std::string file = testing::TempDir() + "untagged.restart";
-  const std::string bytes = tagged_restart(file);
-  const size_t at = bytes.find(head_of(2, 5));
-  ASSERT_NE(at, std::string::npos);
-  write_bytes(file, bytes.substr(0, at) + bytes.substr(at + 12));
-  Lammps L;
-  L.cmds({"read_restart " + file, "comm_modify vel yes", "run 0 post no"});
-  int dim = 0;
-  auto **gamman = (double **) L.lmp->force->pair->extract("gamman", dim);
-  EXPECT_EQ(gamman[1][2], 7.5);
-  EXPECT_NEAR(L.force(2)[0], 1e4 * 0.01, 1e-9);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -171,7 +127,7 @@ std::string adapted_log(const std::string &coeffs, const std::string &keyword,
                         const std::string &formula, int steps)
 {
   Lammps L;
-  two_discs(L);
+  two_discs_2d(L);
   L.cmds({"pair_coeff * * " + coeffs, "timestep 1e-3", "variable v equal " + formula,
           "fix ad all adapt 1 pair gran/hooke/cohesive " + keyword + " * * v_v"});
   return logged(L, keyword + "_ramp", {"run " + std::to_string(steps) + " post no"});
@@ -354,73 +310,6 @@ TEST(Units, PeriodAndRelaxationTimeInEveryUnitSystem)
     EXPECT_NEAR(relax / u.relax, 1.0, 1e-3) << name << ": " << slow;
     const std::string fast = logged_in_units(u, 0.99 * u.relax, "_relax_below");
     EXPECT_EQ(fast.find("relaxation time"), std::string::npos) << name << ": " << fast;
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-// pair_write evaluates single() for the first two atoms
-
-TEST(PairWrite, NeedsTwoAtoms)
-{
-  Lammps L;
-  L.cmds({"units lj", "atom_style sphere", "boundary f f f", "region box block -10 10 -10 10 -10 10",
-          "create_box 1 box", "create_atoms 1 single 0 0 0 units box", "pair_style gran/hooke/cohesive",
-          "pair_coeff * * kn 1e3 range 0.1", "run 0 post no"});
-  const std::string msg =
-      L.error_of("pair_write 1 1 10 r 0.5 1.05 " + testing::TempDir() + "one.table GRANCOH");
-  EXPECT_NE(msg.find("single() needs atoms 0 and 1, this rank has 1"), std::string::npos) << msg;
-}
-
-TEST(PairWrite, TwoAtomsGiveTheSpringAndTheAttraction)
-{
-  Lammps L;
-  two_particles(L, 3, 0.5, 0.5, {0, 0, 0}, {3, 0, 0});
-  L.cmds({"pair_coeff * * kn 1e3 range 0.1", "run 0 post no"});
-  const std::string file = testing::TempDir() + "two.table";
-  std::remove(file.c_str());    // pair_write appends
-  L.cmd("pair_write 1 1 3 r 0.9 1.05 " + file + " GRANCOH");
-  // r = 0.9 and 0.975: overlaps 0.1 and 0.025 push apart with kn overlap; r = 1.05: a gap
-  // 0.05 within the range pulls with kn gap
-  const std::string text = read_file(file);
-  std::regex row(R"(\n\s*(\d)\s+(\S+)\s+(\S+)\s+(\S+))");
-  std::vector<double> force;
-  for (std::sregex_iterator it(text.begin(), text.end(), row), end; it != end; ++it)
-    force.push_back(std::atof((*it)[4].str().c_str()));
-  ASSERT_EQ(force.size(), 3u) << text;
-  EXPECT_NEAR(force[0], 100.0, 1e-9) << text;
-  EXPECT_NEAR(force[1], 25.0, 1e-9) << text;
-  EXPECT_NEAR(force[2], -50.0, 1e-9) << text;
-}
-
-/* ---------------------------------------------------------------------- */
-// the two slips: cutoff of a type pair from both radii, the coincident-atom threshold
-
-TEST(Slips, CutoffOfATypePairCoversBothRadii)
-{
-  // the smaller particle has the lower type: 0.3 + 1.0 apart minus 0.05 is a contact, which a
-  // cutoff of twice type 1's radius (0.6 + skin 0.1) would never list
-  Lammps L;
-  two_particles(L, 3, 0.3, 1.0, {0, 0, 0}, {1.25, 0, 0}, "on", 2);
-  L.cmds({"set atom 2 type 2", "neighbor 0.1 bin", "pair_coeff * * kn 1e3", "run 0 post no"});
-  EXPECT_DOUBLE_EQ(std::sqrt(L.lmp->force->pair->cutsq[1][2]), 1.3);
-  EXPECT_NEAR(L.force(1)[0], -50.0, 1e-9);
-  EXPECT_NEAR(L.force(2)[0], 50.0, 1e-9);
-}
-
-TEST(Slips, CoincidentBelowOneInTenToTheTenOfTheRadiiOnly)
-{
-  // 1e-12 (R_i + R_j) apart: coincident; 1e-8 apart: a defined normal and the full spring
-  for (double d : {1e-12, 1e-8}) {
-    Lammps L;
-    two_particles(L, 3, 0.5, 0.5, {0, 0, 0}, {d, 0, 0});
-    L.cmd("pair_coeff * * kn 1e3");
-    const std::string msg = L.error_of("run 0 post no");
-    if (d < 1e-10) {
-      EXPECT_NE(msg.find("atoms 1 and 2 coincide"), std::string::npos) << d << ": " << msg;
-    } else {
-      EXPECT_EQ(msg, "") << d;
-      EXPECT_NEAR(L.force(2)[0], 1e3 * (1.0 - d), 1e-6) << d;
-    }
   }
 }
 
