@@ -6,9 +6,10 @@ pair_style granular in place of its pair style, and compare their thermo output
   peer_decks.py DECK --workdir DIR [--np N] [--steps N] [--thermo N] [--meff EXPR]
                 [--skin-factor F] [--rtol R] [--rtol-ours R2] [--ignore COLUMN ...]
                 [--var NAME VALUE ...] [--walls [--meff-wall EXPR] [--wall-friction]]
+                [--hooke KN GAMMAN XT MU [--wall-hooke KN GAMMAN XT MU]] [--pour N]
 
 The deck's pair style (gran/hooke, gran/hooke/history or gran/hertz/history, also as the one
-sub-style of pair_style hybrid) is replaced in four runs:
+sub-style of pair_style hybrid; or granular, with --hooke, below) is replaced in four runs:
   ours          pair_style gran/hooke/cohesive (after plugin load)
                 pair_coeff * * kn K gamman G gammas S mu M   (range 0)
   granular      pair_style granular
@@ -35,7 +36,14 @@ wall's friction is off in both (gammas, mu, xt all 0) unless --wall-friction: LA
 puts the tangential force's torque at the lever R_i, ours at R_i + gap/2 (the pair's rule,
 R_i - overlap/2 in contact), so with friction the two differ by the law, not by round-off,
 from the first sliding wall contact on; --wall-friction measures that (summary.json), and
-the check below then fails by design.  Dumps go; the runs are cut to N steps in all (--steps; the
+the check below then fails by design.
+A deck with pair_style granular (examples/granular: hertz/material, jkr, mindlin, rolling,
+twisting ...) has no classic numbers to map: --hooke gives the Hookean law's kn, gamman, xt
+and mu (LAMMPS equal-style formulas; gammas = xt gamman), the same for every pair_coeff line
+of the deck, and --wall-hooke those of its fix wall/gran(/region) granular lines (with
+--walls; friction off as above unless --wall-friction); the models left out are listed in
+summary.json (granular_models_replaced).  --pour N makes each fix pour insert N particles
+instead of the deck's number.  Dumps go; the runs are cut to N steps in all (--steps; the
 rest of the deck is dropped); thermo every --thermo steps, with 15 digits, and three
 columns more: c_peer_ke and c_peer_rot (translational and rotational kinetic energy; the
 funnel's `ke` is -0 all along its first run, its temperature having counted the degrees of
