@@ -6,8 +6,11 @@
 # LAMMPS configured without -DENABLE_TESTING=on), or the harness skips a sub-test for want of a
 # style or package, run_harness.py says so and the test is reported as skipped.  What the
 # harness cannot check for this style, and why: doc/testing.md, "LAMMPS's harness".
-set(GRANCOH_TEST_PAIR_STYLE "${LAMMPS_BINARY_DIR}/test_pair_style" CACHE FILEPATH
-  "LAMMPS's test_pair_style (unittest/force-styles) for the harness tests")
+# the harness of the LAMMPS build in use (-DGRANCOH_TEST_PAIR_STYLE=<program> names another)
+set(harness_program "${LAMMPS_BINARY_DIR}/test_pair_style")
+if(GRANCOH_TEST_PAIR_STYLE)
+  set(harness_program "${GRANCOH_TEST_PAIR_STYLE}")
+endif()
 set(harness_dir ${CMAKE_CURRENT_SOURCE_DIR}/harness)
 file(GLOB harness_yamls RELATIVE ${harness_dir} CONFIGURE_DEPENDS ${harness_dir}/*.yaml)
 foreach(yaml ${harness_yamls})
@@ -23,7 +26,7 @@ foreach(yaml ${harness_yamls})
     # each test in a folder of its own: the harness writes its restart and data files there
     file(MAKE_DIRECTORY ${test_tmp}/${name})
     add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} ${harness_dir}/run_harness.py
-      ${GRANCOH_TEST_PAIR_STYLE} ${harness_dir}/${yaml} ${harness_dir} ${subtests}
+      ${harness_program} ${harness_dir}/${yaml} ${harness_dir} ${subtests}
       WORKING_DIRECTORY ${test_tmp}/${name})
     set_tests_properties(${name} PROPERTIES LABELS harness SKIP_RETURN_CODE 77 TIMEOUT 600
       ENVIRONMENT "${test_env};LAMMPS_PLUGIN_PATH=$<TARGET_FILE_DIR:grancohesiveplugin>;OMP_PROC_BIND=false;OMP_NUM_THREADS=1")
