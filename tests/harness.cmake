@@ -32,3 +32,21 @@ foreach(yaml ${harness_yamls})
       ENVIRONMENT "${test_env};LAMMPS_PLUGIN_PATH=$<TARGET_FILE_DIR:grancohesiveplugin>;OMP_PROC_BIND=false;OMP_NUM_THREADS=1")
   endforeach()
 endforeach()
+
+# LAMMPS's DEM tests (unittest/granular, from 2026 on): tests/harness/dem/demNN-*.yaml run by the
+# driver test_dem_NN, a trajectory against its reference and a closed form (here the restitution
+# of a head-on collision); skipped where the LAMMPS build has no such driver
+file(GLOB dem_yamls RELATIVE ${harness_dir}/dem CONFIGURE_DEPENDS ${harness_dir}/dem/dem[0-9][0-9]-*.yaml)
+foreach(yaml ${dem_yamls})
+  get_filename_component(case ${yaml} NAME_WE)
+  string(SUBSTRING ${case} 3 2 number)
+  set(name harness_${case})
+  string(REPLACE "-" "_" name ${name})
+  file(MAKE_DIRECTORY ${test_tmp}/${name})
+  add_test(NAME ${name} COMMAND ${Python3_EXECUTABLE} ${harness_dir}/run_harness.py
+    ${LAMMPS_BINARY_DIR}/test_dem_${number} ${harness_dir}/dem/${yaml} ${harness_dir}/dem
+    Dem${number}.newton_on Dem${number}.newton_off
+    WORKING_DIRECTORY ${test_tmp}/${name})
+  set_tests_properties(${name} PROPERTIES LABELS harness SKIP_RETURN_CODE 77 TIMEOUT 600
+    ENVIRONMENT "${test_env};LAMMPS_PLUGIN_PATH=$<TARGET_FILE_DIR:grancohesiveplugin>;OMP_PROC_BIND=false;OMP_NUM_THREADS=1")
+endforeach()
