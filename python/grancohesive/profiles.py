@@ -12,9 +12,12 @@ Library:
                                     neighbourhood is pi r^2 / area
   contacts(x, y, r, lx)             the number of discs each disc touches (overlaps, or comes
                                     within 1e-6 r of)
+  crossing(x, y, r, lx, heights)    touching pairs across each plane y = h, per unit length
   structure(dump, edges)            per band of centre heights: discs, area fraction, contacts
   displacement(start, end, edges)   per band of starting heights: the mean x displacement
                                     between two dumps of the same cell (unwrapped xu)
+  read_layers(path), layer_profile(path, vfr, dt)
+                                    the deck's layers.dat: per initial row, vx against time
   mean_se(values)                   mean, standard error (sd with n - 1, over sqrt(n)), n
 CLI (tools/python -m grancohesive.profiles ...):
   structure DUMP [...] [--edges 0.5,2.5,...] [--frozen D]
@@ -22,6 +25,9 @@ CLI (tools/python -m grancohesive.profiles ...):
   displacement START END [START END ...] [--edges ...] [--travel L]
                       per band: the mean displacement over L (the top's travel: v_fr times
                       the shear's duration), over the pairs (seeds) +- its standard error
+  layers LAYERS.dat [...] --vfr V [--tmin T]
+                      per initial row of the deck's layers.dat (layerevery > 0): mean vx / vfr
+                      from time T on and the share of samples above 0.5 vfr, over the files
   figure OUT.png --phi LABEL D1,D2,... [...] --move PANEL LABEL S1:E1,S2:E2,... [...]
                       the two against height in bins of --width r (figure())
 
@@ -34,6 +40,7 @@ counts the discs of type 2 above D/2 as bulk instead: the same cell before the f
 import argparse
 import math
 import sys
+import warnings
 
 import numpy as np
 
@@ -123,6 +130,22 @@ def contacts(x, y, r, lx, tol=1e-6):
     return touch.sum(axis=1)
 
 
+def crossing(x, y, r, lx, heights, tol=1e-6):
+    """For each height h: the number of touching pairs (as contacts()) with one centre below h
+    and the other at or above it, per unit length of the cell: how many contacts hold the
+    plane y = h together."""
+    dx = x[:, None] - x[None, :]
+    dx -= lx * np.round(dx / lx)
+    dy = y[:, None] - y[None, :]
+    touch = np.hypot(dx, dy) < r[:, None] + r[None, :] + tol
+    np.fill_diagonal(touch, False)
+    out = []
+    for h in heights:
+        below = y < h
+        out.append(float(np.sum(touch & below[:, None] & ~below[None, :])) / lx)
+    return out
+
+
 def _band(y, edges):
     """Index of the band [edges[k], edges[k + 1]) holding each y; -1 outside."""
     k = np.searchsorted(edges, y, side="right") - 1
@@ -132,8 +155,9 @@ def _band(y, edges):
 
 def structure(dump, edges, frozen=0.0):
     """Per band of centre heights: (discs, mean area fraction pi r^2 / cell area, mean number
-    of contacts), the bulk discs only (types 1 and 4; with frozen D also the type-2 discs above
-    D / 2: the discs wallfreeze D froze)."""
+    of contacts, contacts across the band's lower edge per unit length), the bulk discs only
+    (types 1 and 4; with frozen D also the type-2 discs above D / 2: the discs wallfreeze D
+    froze); the contacts across an edge count every disc."""
     box, c = read_dump(dump)
     lx = box[0][1] - box[0][0]
     x, y, r, t = c["x"], c["y"], c["radius"], c["type"].astype(int)
@@ -141,11 +165,13 @@ def structure(dump, edges, frozen=0.0):
     z = contacts(x, y, r, lx)
     bulk = (t == 1) | (t == 4) | ((t == 2) & (y > frozen / 2) & (frozen > 0))
     k = _band(y, np.asarray(edges, float))
+    across = crossing(x, y, r, lx, edges[:-1])
     rows = []
     for b in range(len(edges) - 1):
         m = bulk & (k == b)
         phi = float(np.mean(np.pi * r[m] ** 2 / areas[m])) if m.any() else float("nan")
-        rows.append((int(m.sum()), phi, float(np.mean(z[m])) if m.any() else float("nan")))
+        rows.append((int(m.sum()), phi, float(np.mean(z[m])) if m.any() else float("nan"),
+                     across[b]))
     return rows
 
 
@@ -167,6 +193,39 @@ def displacement(start, end, edges):
     return rows
 
 
+def read_layers(path):
+    """(steps, vx) of a layers.dat (fix ave/chunk of in.shearcell, layerevery > 0): vx[k, c] is
+    the mean vx of initial row c + 1 at the k-th step (NaN where the row has no mobile disc)."""
+    steps, rows, block = [], [], None
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                continue
+            w = line.split()
+            if len(w) == 3 and not line.startswith(" "):
+                steps.append(int(w[0]))
+                block = []
+                rows.append(block)
+            else:
+                block.append(float(w[2]) if int(w[1]) > 0 else float("nan"))
+    width = max(len(b) for b in rows)
+    vx = np.full((len(rows), width), np.nan)
+    for k, b in enumerate(rows):
+        vx[k, :len(b)] = b
+    return np.asarray(steps), vx
+
+
+def layer_profile(path, vfr, dt, tmin=1.0, moving=0.5):
+    """Per initial row (1 = on the wall): the mean of vx / vfr over the samples from time tmin
+    on, and the share of those samples in which the row moves at more than moving vfr."""
+    steps, vx = read_layers(path)
+    keep = steps * dt >= tmin
+    u = vx[keep] / vfr
+    with np.errstate(invalid="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)    # rows without a mobile disc: NaN
+        return np.nanmean(u, axis=0), np.nanmean(np.where(np.isnan(u), np.nan, u > moving), axis=0)
+
+
 def mean_se(values):
     """(mean, standard error sd / sqrt(n) with the sample sd, n) of the finite values."""
     v = np.asarray([x for x in values if np.isfinite(x)], float)
@@ -184,9 +243,10 @@ def _fmt(m, se, digits=3):
     return f"{m:.{digits}f} ± {se:.{digits}f}"
 
 
-def binned(y, v, width, ymax):
-    """Centres and means of v over bins [k width, (k + 1) width) of y up to ymax (NaN: empty)."""
-    edges = np.arange(0.0, ymax + width, width)
+def binned(y, v, width, ymax, start=0.5):
+    """Centres and means of v over bins [start + k width, start + (k + 1) width) of y up to
+    ymax (NaN: empty)."""
+    edges = np.arange(start, ymax + width, width)
     k = np.searchsorted(edges, y, side="right") - 1
     mid = edges[:-1] + width / 2
     out = np.full(len(mid), np.nan)
@@ -197,9 +257,10 @@ def binned(y, v, width, ymax):
     return mid, out
 
 
-def figure(output, phi=(), move=(), travel=1.0, width=1.0, ymax=16.0, frozen=()):
+def figure(output, phi=(), move=(), travel=1.0, width=2.0, ymax=16.0, frozen=()):
     """A PNG: on the left the area fraction of the bulk discs against height (phi: (label,
-    [dumps]), the mean over the dumps of the per-disc fraction in bins of width r); then one
+    [dumps]), the mean over the dumps of the per-disc fraction in bins of width r from 0.5 r
+    up: those of the tables with the default width); then one
     panel per kind of cell (move: (panel, label, [(start, end)]): the mean displacement over
     travel of the discs of each bin of starting height, over the pairs; frozen: heights
     drawn as dotted lines, the wallfreeze D of the runs)."""
@@ -224,9 +285,11 @@ def figure(output, phi=(), move=(), travel=1.0, width=1.0, ymax=16.0, frozen=())
             curves.append(binned(c["y"][bulk], f[bulk], width, ymax)[1])
         mid = binned(np.zeros(1), np.zeros(1), width, ymax)[0]
         axes[0].plot(np.nanmean(curves, axis=0), mid, "o-", ms=3, label=label)
-    axes[0].set_xlabel("area fraction (bins of r)")
+    axes[0].set_xlabel(f"area fraction (bands of {width:g} r)")
     axes[0].set_ylabel("height above the wall row (r)")
-    axes[0].legend(fontsize=7)
+    lo = axes[0].get_xlim()
+    axes[0].set_xlim(lo[0] - 0.4 * (lo[1] - lo[0]), lo[1])    # room for the legend on the left
+    axes[0].legend(fontsize=7, loc="upper left")
     for ax, panel in zip(axes[1:], panels):
         for p, label, pairs in move:
             if p != panel:
@@ -243,7 +306,7 @@ def figure(output, phi=(), move=(), travel=1.0, width=1.0, ymax=16.0, frozen=())
         ax.set_xlim(-0.05, 1.05)
         ax.set_title(panel, fontsize=9)
         ax.set_xlabel(f"x displacement / {travel:g}")
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=7, loc="upper left")
     axes[0].set_ylim(0, ymax)
     fig.tight_layout()
     fig.savefig(output, dpi=90)
@@ -274,10 +337,26 @@ def main(argv=None):
                    metavar=("PANEL", "LABEL", "PAIRS"),
                    help="a displacement curve in panel PANEL: PAIRS comma-separated START:END")
     f.add_argument("--travel", type=float, default=1.0)
-    f.add_argument("--width", type=float, default=1.0, help="bin width (r)")
+    f.add_argument("--width", type=float, default=2.0, help="bin width (r), from 0.5 r up")
     f.add_argument("--ymax", type=float, default=16.0)
     f.add_argument("--frozen", default="", help="heights to mark (comma-separated)")
+    g = sub.add_parser("layers", help="per initial row: mean vx / vfr and the share of time it "
+                                      "moves with the top, over layers.dat files (seeds)")
+    g.add_argument("files", nargs="+")
+    g.add_argument("--vfr", type=float, required=True)
+    g.add_argument("--dt", type=float, default=1e-4)
+    g.add_argument("--tmin", type=float, default=1.0, help="leave out the time before this")
+    g.add_argument("--rows", type=int, default=6, help="show the rows 1 .. this")
     args = ap.parse_args(argv)
+    if args.what == "layers":
+        per = [layer_profile(p, args.vfr, args.dt, args.tmin) for p in args.files]
+        print(f"initial row\tvx / vfr (from t = {args.tmin:g})\tshare of time above 0.5 vfr\tvx / vfr per file")
+        for c in range(args.rows):
+            u = [row[0][c] if c < len(row[0]) else float("nan") for row in per]
+            f = [row[1][c] if c < len(row[1]) else float("nan") for row in per]
+            print(f"{c + 1}\t{_fmt(*mean_se(u)[:2])}\t{_fmt(*mean_se(f)[:2], 2)}\t"
+                  + " ".join(f"{v:.3f}" for v in u))
+        return 0
     if args.what == "figure":
         figure(args.output, [(label, dumps.split(",")) for label, dumps in args.phi],
                [(p, label, [tuple(q.split(":")) for q in pairs.split(",")])
@@ -289,22 +368,27 @@ def main(argv=None):
     names = [f"[{a:g}, {b:g})" for a, b in zip(edges, edges[1:])]
     if args.what == "structure":
         per = [structure(p, edges, args.frozen) for p in args.dumps]
-        print("band (r above the wall row)\tdiscs\tarea fraction\tcontacts per disc")
+        print("band (r above the wall row)\tdiscs\tarea fraction\tcontacts per disc\t"
+              "contacts across its lower edge per r\tarea fraction per dump")
         for k, name in enumerate(names):
             n = mean_se([row[k][0] for row in per])
             phi = mean_se([row[k][1] for row in per])
             z = mean_se([row[k][2] for row in per])
-            print(f"{name}\t{n[0]:.1f}\t{_fmt(*phi[:2])}\t{_fmt(z[0], z[1], 2)}")
+            a = mean_se([row[k][3] for row in per])
+            print(f"{name}\t{n[0]:.1f}\t{_fmt(*phi[:2])}\t{_fmt(z[0], z[1], 2)}\t{_fmt(*a[:2])}\t"
+                  + " ".join(f"{row[k][1]:.3f}" for row in per))
         return 0
     if len(args.pairs) % 2:
         ap.error("displacement: START END in pairs")
     pairs = list(zip(args.pairs[0::2], args.pairs[1::2]))
     per = [displacement(a, b, edges) for a, b in pairs]
-    print(f"band (r above the wall row, at the start)\tmobile discs\tdisplacement / {args.travel:g}")
+    print(f"band (r above the wall row, at the start)\tmobile discs\tdisplacement / {args.travel:g}"
+          "\tper pair")
     for k, name in enumerate(names):
         n = mean_se([row[k][0] for row in per])
-        u = mean_se([row[k][1] / args.travel for row in per])
-        print(f"{name}\t{n[0]:.1f}\t{_fmt(*u[:2])}")
+        values = [row[k][1] / args.travel for row in per]
+        u = mean_se(values)
+        print(f"{name}\t{n[0]:.1f}\t{_fmt(*u[:2])}\t" + " ".join(f"{v:.3f}" for v in values))
     return 0
 
 
