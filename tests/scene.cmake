@@ -50,6 +50,15 @@ add_deck_test(scene_shearcell_snapshots_left_out ${CMAKE_SOURCE_DIR}/examples/sh
   --reject "(?s)^NOTE: in.shearcell: snapevery.*^NOTE: in.shearcell: snapevery" --expect-files "cell.*.png" 0)
 add_deck_test(scene_shearcell_bad_dumpimage ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
   --var dumpimage yes --expect-error "ERROR: in.shearcell: dumpimage = yes: must be auto or off")
+# norot D: the bulk discs below D r do not turn (fix nve, spin 0) while the others do; a bad
+# value is an error naming it
+add_deck_test(scene_shearcell_norot ${CMAKE_SOURCE_DIR}/tests/decks/norot_spins.in
+  --var shearcell ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell --var NT 7 --var steps 2000
+  --var thermo 1000 --var norot 2.5 --var out cell
+  --expect "^in.shearcell: norot 2.5: 7 bulk discs do not turn, 35 do$"
+  --expect "^norot spins: still 0 to 0, turning (?!0 to 0)")
+add_deck_test(scene_shearcell_bad_norot ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
+  --var norot -1 --expect-error "ERROR: in.shearcell: norot = -1: must be >= 0 \\(a height in r\\)")
 add_deck_test(scene_shearcell_options ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
   --var NT 7 --var steps 2000 --var thermo 1000 --var toprot 1 --var dashpot 0 --var attract 0
   --var friction 0 --var layerevery 1000 --var ramp 0
@@ -60,6 +69,7 @@ add_deck_test(scene_shearcell_serial_mpi ${CMAKE_SOURCE_DIR}/examples/shearcell/
   --var NT 9 --var steps 3000 --var thermo 500 --same-as-np 2 --rtol 1e-7)
 set_tests_properties(scene_shearcell3d_smoke scene_shearcell_snapshots scene_shearcell_options
   scene_shearcell_serial_mpi scene_shearcell_snapshots_left_out scene_shearcell_bad_dumpimage
+  scene_shearcell_norot scene_shearcell_bad_norot
   PROPERTIES LABELS "deck;scene")
 
 # the deck's disorder options (issue 13, doc/disorder.md), on 81-disc cells of a few thousand steps

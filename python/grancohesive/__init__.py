@@ -12,6 +12,8 @@ PYTHONPATH (tools/python, the tools' entry points and the test environment put i
   scaling        counts of the 3D shear cell for the scaling model      (tools/scaling)
   scaling_model  the scaling model itself                               (tools/scaling model)
   mutate         mutation testing of src/                               (tools/mutate)
+  profiles       area fraction, contacts and displacement per height band of a shear cell
+                 (tools/python -m grancohesive.profiles)
 
 Each command in tools/ runs `python3 -m grancohesive.<module>` with the same arguments.
 """
