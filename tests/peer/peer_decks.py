@@ -204,6 +204,120 @@ VARIANTS = ["ours", "granular", "granular-skin", "granular-ulp"]
 YARDSTICKS = ["granular-skin", "granular-ulp"]
 
 
+class Rewrite:
+    """One variant's rewrite of a deck, command by command (rewrite() below): the commands
+    so far in out, and what the deck has shown of itself (its pair style, walls, skin)."""
+
+    def __init__(self, variant, deckdir, steps, thermo, meff, skin_factor, walls, meff_wall,
+                 wall_friction, hooke, wall_hooke, pour, dropped):
+        self.variant, self.deckdir, self.thermo, self.meff = variant, deckdir, thermo, meff
+        self.skin_factor, self.walls, self.meff_wall = skin_factor, walls, meff_wall
+        self.wall_friction, self.hooke, self.wall_hooke = wall_friction, hooke, wall_hooke
+        self.pour, self.dropped = pour, dropped
+        self.style, coeffs = STYLES["ours" if variant == "ours" else "granular"]
+        self.coeffs = coeffs.format(**(ULP if variant == "granular-ulp" else EXACT))
+        self.out = ["plugin load grancohesiveplugin.so"] if variant == "ours" else []
+        self.hybrid = self.granular = self.replaced = self.skin = False
+        self.left, self.nwalls = steps, 0
+
+    def add(self, cmd):
+        """Rewrite one command into out; False once the runs have all their steps."""
+        words = cmd.split()
+        name = words[0]
+        if name in DROP:
+            return True
+        if name in FILE_ARG and len(words) > FILE_ARG[name]:
+            self.out.append(self.deck_file(words, FILE_ARG[name]))
+        elif name == "pair_style":
+            self.pair_style(words, cmd)
+        elif name == "pair_coeff" and self.replaced:
+            self.pair_coeff(words, cmd)
+        elif self.walls and name == "fix" and len(words) > 4 and words[3] in WALL_FIXES:
+            self.out += wall_fix(words, self.variant, self.meff_wall or f"2*({self.meff})",
+                                 self.wall_friction, self.wall_hooke, self.dropped)
+            self.nwalls += 1
+        elif self.pour is not None and name == "fix" and len(words) > 4 and words[3] == "pour":
+            words[4] = str(self.pour)
+            self.out.append(" ".join(words))
+        elif name == "neighbor" and self.variant == "granular-skin":
+            self.out.append(f"neighbor $({self.skin_factor}*{formula(words[1])}) "
+                            f"{' '.join(words[2:])}")
+            self.skin = True
+        elif name == "thermo":
+            self.out.append(f"thermo {self.thermo}")
+        elif name == "thermo_style":
+            self.thermo_style(words, cmd)
+        elif name == "run":
+            return self.run(words)
+        else:
+            self.out.append(cmd)
+        return True
+
+    def deck_file(self, words, at):
+        """The command with its file argument (words[at]) in the deck's folder, if there."""
+        path = os.path.join(self.deckdir, words[at])
+        if os.path.exists(path):
+            words[at] = path
+        return " ".join(words)
+
+    def pair_style(self, words, cmd):
+        """The deck's granular pair style (also as hybrid's one sub-style) replaced: the
+        mapped coefficients' variables, and the variant's pair style."""
+        self.hybrid = words[1] == "hybrid"
+        gran = words[2:] if self.hybrid else words[1:]
+        # six arguments and limit_damping: anything more is another sub-style of hybrid
+        if len(gran) > 8 or (len(gran) == 8 and gran[7] != "limit_damping"):
+            raise SystemExit(f"peer_decks.py: more than one granular pair style: {cmd}")
+        if gran[0] == "granular":
+            # its models (hertz/material, jkr, mindlin, rolling, twisting, ...) have no
+            # classic numbers to map: the Hookean law with the coefficients given
+            if self.hybrid or self.hooke is None:
+                raise SystemExit(f"peer_decks.py: {cmd}: pair_style granular needs --hooke"
+                                 + (", and not under hybrid" if self.hybrid else ""))
+            self.out += hooke_mapping(self.hooke)
+        else:
+            self.out += mapping(gran[0], gran[1:], self.meff)
+        self.granular = gran[0] == "granular"
+        self.out.append(f"pair_style hybrid {self.style}" if self.hybrid
+                        else f"pair_style {self.style}")
+        self.replaced = True
+
+    def pair_coeff(self, words, cmd):
+        """A pair_coeff line of the replaced style, with the variant's coefficients (the
+        granular models it had go to dropped)."""
+        if self.granular and self.dropped is not None:
+            self.dropped.append(cmd)
+        if self.hybrid:
+            self.out.append(f"pair_coeff {words[1]} {words[2]} {self.style} {self.coeffs}")
+        else:
+            self.out.append(f"pair_coeff {words[1]} {words[2]} {self.coeffs}")
+
+    def thermo_style(self, words, cmd):
+        """The deck's thermo_style custom with the driver's columns, and 15 digits."""
+        if words[1] != "custom":
+            raise SystemExit(f"peer_decks.py: thermo_style {words[1]}: only custom is rewritten")
+        self.out += EXTRA
+        self.out.append(cmd + " " + " ".join(EXTRA_COLUMNS))
+        self.out.append("thermo_modify format float %.15g")
+
+    def run(self, words):
+        """A run cut to the steps left; False when none are left."""
+        n = min(int(words[1]), self.left)
+        self.left -= n
+        self.out.append(f"run {n}" + (" " + " ".join(words[2:]) if len(words) > 2 else ""))
+        return self.left != 0
+
+    def check_replaced(self):
+        """The deck had what this variant replaces: a granular pair style, with --walls a
+        wall fix, for granular-skin a neighbor skin."""
+        if not self.replaced:
+            raise SystemExit("peer_decks.py: the deck has no granular pair_style to replace")
+        if self.walls and not self.nwalls:
+            raise SystemExit("peer_decks.py: --walls, but the deck has no fix wall/gran(/region) in the run")
+        if self.variant == "granular-skin" and not self.skin:
+            raise SystemExit("peer_decks.py: the deck sets no neighbor skin to change")
+
+
 def rewrite(cmds, variant, deckdir, steps, thermo, meff, skin_factor, walls=False,
             meff_wall=None, wall_friction=False, hooke=None, wall_hooke=None, pour=None,
             dropped=None):
@@ -212,84 +326,13 @@ def rewrite(cmds, variant, deckdir, steps, thermo, meff, skin_factor, walls=Fals
     takes the Hookean coefficients hooke (KN, GAMMAN, XT, MU formulas), its walls with
     granular models wall_hooke; each fix pour inserts pour particles (None: the deck's
     number).  The granular models left out are listed in dropped."""
-    style, coeffs = STYLES["ours" if variant == "ours" else "granular"]
-    coeffs = coeffs.format(**(ULP if variant == "granular-ulp" else EXACT))
-    out = ["plugin load grancohesiveplugin.so"] if variant == "ours" else []
-    hybrid, granular, left, replaced, skin, nwalls = False, False, steps, False, False, 0
+    deck = Rewrite(variant, deckdir, steps, thermo, meff, skin_factor, walls, meff_wall,
+                   wall_friction, hooke, wall_hooke, pour, dropped)
     for cmd in cmds:
-        words = cmd.split()
-        name = words[0]
-        if name in DROP:
-            continue
-        if name in FILE_ARG and len(words) > FILE_ARG[name]:
-            path = os.path.join(deckdir, words[FILE_ARG[name]])
-            if os.path.exists(path):
-                words[FILE_ARG[name]] = path
-            cmd = " ".join(words)
-        if name == "pair_style":
-            hybrid = words[1] == "hybrid"
-            gran = words[2:] if hybrid else words[1:]
-            # six arguments and limit_damping: anything more is another sub-style of hybrid
-            if len(gran) > 8 or (len(gran) == 8 and gran[7] != "limit_damping"):
-                raise SystemExit(f"peer_decks.py: more than one granular pair style: {cmd}")
-            if gran[0] == "granular":
-                # its models (hertz/material, jkr, mindlin, rolling, twisting, ...) have no
-                # classic numbers to map: the Hookean law with the coefficients given
-                if hybrid or hooke is None:
-                    raise SystemExit(f"peer_decks.py: {cmd}: pair_style granular needs --hooke"
-                                     + (", and not under hybrid" if hybrid else ""))
-                out += hooke_mapping(hooke)
-            else:
-                out += mapping(gran[0], gran[1:], meff)
-            granular = gran[0] == "granular"
-            out.append(f"pair_style hybrid {style}" if hybrid else f"pair_style {style}")
-            replaced = True
-            continue
-        if name == "pair_coeff" and replaced:
-            if granular and dropped is not None:
-                dropped.append(cmd)
-            if hybrid:
-                out.append(f"pair_coeff {words[1]} {words[2]} {style} {coeffs}")
-            else:
-                out.append(f"pair_coeff {words[1]} {words[2]} {coeffs}")
-            continue
-        if walls and name == "fix" and len(words) > 4 and words[3] in WALL_FIXES:
-            out += wall_fix(words, variant, meff_wall or f"2*({meff})", wall_friction,
-                            wall_hooke, dropped)
-            nwalls += 1
-            continue
-        if pour is not None and name == "fix" and len(words) > 4 and words[3] == "pour":
-            words[4] = str(pour)
-            cmd = " ".join(words)
-        if name == "neighbor" and variant == "granular-skin":
-            out.append(f"neighbor $({skin_factor}*{formula(words[1])}) {' '.join(words[2:])}")
-            skin = True
-            continue
-        if name == "thermo":
-            out.append(f"thermo {thermo}")
-            continue
-        if name == "thermo_style":
-            if words[1] != "custom":
-                raise SystemExit(f"peer_decks.py: thermo_style {words[1]}: only custom is rewritten")
-            out += EXTRA
-            out.append(cmd + " " + " ".join(EXTRA_COLUMNS))
-            out.append("thermo_modify format float %.15g")
-            continue
-        if name == "run":
-            n = min(int(words[1]), left)
-            left -= n
-            out.append(f"run {n}" + (" " + " ".join(words[2:]) if len(words) > 2 else ""))
-            if left == 0:
-                break
-            continue
-        out.append(cmd)
-    if not replaced:
-        raise SystemExit("peer_decks.py: the deck has no granular pair_style to replace")
-    if walls and not nwalls:
-        raise SystemExit("peer_decks.py: --walls, but the deck has no fix wall/gran(/region) in the run")
-    if variant == "granular-skin" and not skin:
-        raise SystemExit("peer_decks.py: the deck sets no neighbor skin to change")
-    return "\n".join(out) + "\n"
+        if not deck.add(cmd):
+            break
+    deck.check_replaced()
+    return "\n".join(deck.out) + "\n"
 
 
 def row_diff(a, b, ignore):
@@ -305,7 +348,7 @@ def row_diff(a, b, ignore):
     return worst, col
 
 
-def main():
+def parse_args():
     ap = argparse.ArgumentParser()
     ap.add_argument("deck")
     ap.add_argument("--workdir", required=True)
@@ -324,38 +367,43 @@ def main():
     ap.add_argument("--hooke", nargs=4, metavar=("KN", "GAMMAN", "XT", "MU"))
     ap.add_argument("--wall-hooke", nargs=4, metavar=("KN", "GAMMAN", "XT", "MU"))
     ap.add_argument("--pour", type=int)
-    args = ap.parse_args()
+    return ap.parse_args()
 
-    deck = os.path.abspath(args.deck)
-    with open(deck) as f:
-        cmds = commands(f.read())
+
+def run_variant(args, deck, cmds, variant):
+    """The deck rewritten for one variant and run in its own folder: the exit code, the
+    output, the folder and the granular models left out."""
+    work = os.path.join(os.path.abspath(args.workdir), variant)
+    os.makedirs(work, exist_ok=True)
+    dropped = []
+    text = rewrite(cmds, variant, os.path.dirname(deck), args.steps, args.thermo, args.meff,
+                   args.skin_factor, args.walls, args.meff_wall, args.wall_friction,
+                   args.hooke, args.wall_hooke, args.pour, dropped)
+    path = os.path.join(work, "in." + os.path.basename(deck).removeprefix("in.") + "." + variant)
+    with open(path, "w") as f:
+        f.write(text)
+    rc, out = run(path, args.np, args.var, work)
+    return rc, out, work, dropped
+
+
+def run_variants(args, deck, cmds):
+    """Every variant run to its end: the failures, each variant's thermo rows by step, and
+    the granular models left out (of the last variant's deck)."""
     failures, tables = [], {}
     for variant in VARIANTS:
-        work = os.path.join(os.path.abspath(args.workdir), variant)
-        os.makedirs(work, exist_ok=True)
-        dropped = []
-        text = rewrite(cmds, variant, os.path.dirname(deck), args.steps, args.thermo, args.meff,
-                       args.skin_factor, args.walls, args.meff_wall, args.wall_friction,
-                       args.hooke, args.wall_hooke, args.pour, dropped)
-        path = os.path.join(work, "in." + os.path.basename(deck).removeprefix("in.") + "." + variant)
-        with open(path, "w") as f:
-            f.write(text)
-        rc, out = run(path, args.np, args.var, work)
+        rc, out, work, dropped = run_variant(args, deck, cmds, variant)
         if rc != 0 or "Total wall time" not in out:
             print(out[-3000:])
             failures.append(f"{variant} failed (exit code {rc}); deck and log in {work}")
         else:
             tables[variant] = by_step(thermo_rows(out))
-    if failures:
-        return finish(failures)
+    return failures, tables, dropped
 
-    ignore = {"Step", "CPU", CONTACTS} | set(args.ignore)
+
+def print_differences(tables, steps, others, ignore):
+    """Each row's largest relative difference against granular, for every other variant:
+    printed as a table (with granular's contacts), returned as a list per variant."""
     ref = tables["granular"]
-    steps = sorted(ref)
-    others = [v for v in VARIANTS if v != "granular"]
-    if any(sorted(tables[v]) != steps for v in others):
-        return finish(["thermo steps differ: " + ", ".join(f"{v} {len(tables[v])} rows"
-                                                           for v in VARIANTS)])
     print(f"{'step':>8} {'contacts':>9}" + "".join(f" {v:>24}" for v in others))
     print(" " * 18 + "   (largest relative difference against granular, and its column)")
     diffs = {v: [] for v in others}
@@ -366,44 +414,84 @@ def main():
             diffs[v].append(d)
             line += f" {d:9.2e} {col or '':>14}"
         print(line)
+    return diffs
 
-    def first_beyond(v):
-        return next((steps[k] for k, d in enumerate(diffs[v]) if d > args.rtol), None)
 
-    first = {v: first_beyond(v) for v in others}
+def before_chaos(ref, steps, diffs, rtol):
+    """The chaos step (the yardsticks' first row beyond rtol) and the rows before it: each
+    variant's first row beyond rtol, the number of rows before chaos, each variant's
+    largest difference on them, and those of them with contacts."""
+    first = {v: next((steps[k] for k, d in enumerate(diffs[v]) if d > rtol), None)
+             for v in diffs}
     yardsticks = [first[v] for v in YARDSTICKS if first[v] is not None]
     chaos = min(yardsticks) if yardsticks else None
     n_before = len([s for s in steps if chaos is None or s < chaos])
-    worst = {v: max(diffs[v][:n_before], default=0.0) for v in others}
+    worst = {v: max(diffs[v][:n_before], default=0.0) for v in diffs}
     touching = [s for s in steps[:n_before] if ref[s].get(CONTACTS, 0.0) > 0]
+    return first, chaos, n_before, worst, touching
 
+
+def step_text(step, steps):
+    return f"step {step}" if step is not None else f"none within {steps[-1]} steps"
+
+
+def check_ours(args, steps, first, chaos, n_before, worst, touching):
+    """Print where each variant leaves rtol and what was compared before the chaos step;
+    the failures: ours beyond rtol_ours before it, or no contacts in those rows."""
     def at(step):
-        return f"step {step}" if step is not None else f"none within {steps[-1]} steps"
+        return step_text(step, steps)
 
     print(f"beyond {args.rtol:g} first: granular with skin x{args.skin_factor:g} "
           f"{at(first['granular-skin'])}, granular with coefficients + 1 ulp "
           f"{at(first['granular-ulp'])}, "
           f"ours {at(first['ours'])}")
     print(f"chaos: {at(chaos)}; before it {n_before} rows ({len(touching)} with contacts), largest "
-          "relative difference " + ", ".join(f"{v} {worst[v]:.3e}" for v in others))
+          "relative difference " + ", ".join(f"{v} {worst[v]:.3e}" for v in worst))
+    failures = []
     if worst["ours"] > args.rtol_ours:
         failures.append(f"ours differs from granular by {worst['ours']:.3e} (> {args.rtol_ours:g}) "
                         f"before the chaos step ({at(chaos)}); first beyond {args.rtol:g} at "
                         f"{at(first['ours'])}")
     if not touching:
         failures.append("no atoms in contact before the chaos step: the comparison shows nothing")
+    return failures
+
+
+def write_summary(args, deck, ref, steps, diffs, dropped, first, chaos, n_before, worst, touching):
     summary = {"deck": os.path.basename(deck), "np": args.np, "steps": steps[-1],
                "thermo_rows": len(steps), "rtol": args.rtol, "rtol_ours": args.rtol_ours,
                "chaos_step": chaos,
                "first_beyond": first, "rows_compared": n_before,
                "rows_with_contacts": len(touching), "worst_before_chaos": worst,
-               "worst_all_rows": {v: max(diffs[v]) for v in others},
+               "worst_all_rows": {v: max(diffs[v]) for v in diffs},
                "atoms_end": ref[steps[-1]].get("Atoms"),
                "walls": ("ours, " + ("with" if args.wall_friction else "without") + " friction")
                if args.walls else "the deck's",
                "granular_models_replaced": dropped}
     with open(os.path.join(args.workdir, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
+
+
+def main():
+    args = parse_args()
+    deck = os.path.abspath(args.deck)
+    with open(deck) as f:
+        cmds = commands(f.read())
+    failures, tables, dropped = run_variants(args, deck, cmds)
+    if failures:
+        return finish(failures)
+
+    ignore = {"Step", "CPU", CONTACTS} | set(args.ignore)
+    ref = tables["granular"]
+    steps = sorted(ref)
+    others = [v for v in VARIANTS if v != "granular"]
+    if any(sorted(tables[v]) != steps for v in others):
+        return finish(["thermo steps differ: " + ", ".join(f"{v} {len(tables[v])} rows"
+                                                           for v in VARIANTS)])
+    diffs = print_differences(tables, steps, others, ignore)
+    found = before_chaos(ref, steps, diffs, args.rtol)
+    failures = check_ours(args, steps, *found)
+    write_summary(args, deck, ref, steps, diffs, dropped, *found)
     return finish(failures)
 
 
