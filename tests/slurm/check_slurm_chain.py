@@ -64,31 +64,27 @@ def chain_log(run_dir):
         return [line.split() for line in f if line.strip()]
 
 
-def main():
+def parse_args():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, help="run length (default: from --seconds)")
     ap.add_argument("--seconds", type=float, default=180.0, help="run length in seconds of one core")
     ap.add_argument("--restartevery", type=int, default=20000)
     ap.add_argument("--keep", action="store_true", help="keep the folder of the run")
-    args = ap.parse_args()
-    why = unavailable()
-    if why:
-        print("SKIP: " + why)
-        return 77
-    work = os.path.abspath("slurm_chain")
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
-    ref_dir, chain_dir = os.path.join(work, "reference"), os.path.join(work, "chain")
-    os.makedirs(chain_dir)
-    if not args.steps:
-        args.steps = calibrate(args, work)
+    return ap.parse_args()
 
-    # the reference: slurm.sh outside Slurm, one process from step 0 to the end
+
+def start_reference(args, work, ref_dir):
+    """the reference: slurm.sh outside Slurm, one process from step 0 to the end (started,
+    not waited for); the process and its output file"""
     env = outside_slurm(cell(args, ref_dir))
     ref_out = open(os.path.join(work, "reference.out"), "w")
     ref = subprocess.Popen(["bash", SCRIPT], cwd=TOP, env=env, stdout=ref_out, stderr=subprocess.STDOUT)
+    return ref, ref_out
 
-    t0 = time.time()
+
+def start_slurm(work, ref):
+    """the private Slurm started; None (the reference killed, the daemons' logs printed) where
+    it cannot be"""
     slurm = LocalSlurm(os.path.join(work, "slurm"))
     try:
         slurm.start()
@@ -100,18 +96,25 @@ def main():
             path = os.path.join(work, "slurm", log)
             if os.path.exists(path):
                 print(f"--- {log}:\n" + open(path).read()[-1500:])
-        return 77
+        return None
+    return slurm
+
+
+def run_chain(slurm, args, chain_dir):
+    """slurm.sh submitted with a time limit of one minute, and Slurm waited for until idle:
+    the jobs it ran (by id)"""
     with slurm:
         first = slurm.sbatch(["--time=1", "--nodes=1", "--ntasks=1", "--ntasks-per-node=1",
                               "--output=" + os.path.join(chain_dir, "slurm-%j.out"), SCRIPT],
                              env=cell(args, chain_dir), cwd=TOP)
         print(f"submitted job {first}: {args.steps} steps, a restart file every {args.restartevery}, "
               "time limit 1 min", flush=True)
-        jobs = slurm.wait_idle(timeout=3600, poll=5)
-    print(f"the chain took {time.time() - t0:.0f} s", flush=True)
-    ref.wait(timeout=3600)
-    ref_out.close()
+        return slurm.wait_idle(timeout=3600, poll=5)
 
+
+def check_jobs(jobs):
+    """every job that ran but the last ended at its time limit, the last completed, and at
+    most the last one's follow-up was cancelled: the failures, and the jobs that ran"""
     failures = []
     order = sorted(jobs, key=int)
     for j in order:
@@ -127,7 +130,13 @@ def main():
     dropped = [j for j in order if jobs[j].get("JobState") == "CANCELLED"]
     if len(dropped) > 1 or (dropped and int(dropped[0]) < int(ran[-1])):
         failures.append(f"only the follow-up of the last job may be dropped: cancelled {dropped}")
+    return failures, ran
 
+
+def check_chain_logs(chain_dir, ran, ref, ref_dir, work):
+    """the chain's chain.txt: a link per job, each from a later step, then done; the
+    reference's: exit 0 and done"""
+    failures = []
     links = chain_log(chain_dir)
     starts = [int(w[6]) for w in links if w[0] == "link"]
     print("  chain.txt: " + "; ".join(" ".join(w) for w in links))
@@ -136,7 +145,13 @@ def main():
         failures.append(f"chain.txt: expected a link per job from ever later steps, then done: {links}")
     if ref.returncode != 0 or chain_log(ref_dir)[-1][0] != "done":
         failures.append(f"the reference run failed (exit {ref.returncode}): see {work}/reference.out")
+    return failures
 
+
+def check_outputs(ref_dir, chain_dir):
+    """the reference's outputs (both .dat files, at least 3 snapshots) byte for byte in the
+    chain's folder, and no others there"""
+    failures = []
     outputs = sorted(n for n in os.listdir(ref_dir) if n.endswith((".dat", ".png")))
     if len([n for n in outputs if n.endswith(".png")]) < 3 or \
             {"shearcell.wall.dat", "shearcell.layers.dat"} - set(outputs):
@@ -151,7 +166,11 @@ def main():
     if extra:
         failures.append(f"files the uninterrupted run does not write: {extra}")
     print(f"  compared {len(outputs)} output files byte for byte")
+    return failures
 
+
+def report(failures, ran, args, work):
+    """the verdict printed (the run's folder removed if it passed, unless --keep); the exit code"""
     for f in failures:
         print("FAIL: " + f)
     if not failures:
@@ -159,6 +178,36 @@ def main():
         if not args.keep:
             shutil.rmtree(work, ignore_errors=True)
     return 1 if failures else 0
+
+
+def main():
+    args = parse_args()
+    why = unavailable()
+    if why:
+        print("SKIP: " + why)
+        return 77
+    work = os.path.abspath("slurm_chain")
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    ref_dir, chain_dir = os.path.join(work, "reference"), os.path.join(work, "chain")
+    os.makedirs(chain_dir)
+    if not args.steps:
+        args.steps = calibrate(args, work)
+
+    ref, ref_out = start_reference(args, work, ref_dir)
+    t0 = time.time()
+    slurm = start_slurm(work, ref)
+    if slurm is None:
+        return 77
+    jobs = run_chain(slurm, args, chain_dir)
+    print(f"the chain took {time.time() - t0:.0f} s", flush=True)
+    ref.wait(timeout=3600)
+    ref_out.close()
+
+    failures, ran = check_jobs(jobs)
+    failures += check_chain_logs(chain_dir, ran, ref, ref_dir, work)
+    failures += check_outputs(ref_dir, chain_dir)
+    return report(failures, ran, args, work)
 
 
 if __name__ == "__main__":
