@@ -111,7 +111,7 @@ def rel(a, b):
     return abs(a - b) / abs(b) if b and math.isfinite(a) and math.isfinite(b) else float("nan")
 
 
-def main():
+def parse_args():
     ap = argparse.ArgumentParser(prog="accuracy", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", default=os.path.join(TOP, "build", "accuracy"))
     ap.add_argument("--figures", default=os.path.join(TOP, "doc", "figures"))
@@ -123,28 +123,33 @@ def main():
     ap.add_argument("--np", type=int, default=1)
     args = ap.parse_args()
     args.out, args.figures = os.path.abspath(args.out), os.path.abspath(args.figures)
-    os.makedirs(os.path.join(args.out, "runs"), exist_ok=True)
-    os.makedirs(args.figures, exist_ok=True)
+    return args
 
-    table = []
-    for name in args.settings.split(","):
-        desc, extra, ladder = SETTINGS[name]
-        mass = float(extra.get("mass", 1.0))
-        tc = contact_period(mass, 5e6)
-        relax = 0.5 * mass / 1e3
-        results = [(dt, run_one(args.out, name, extra, dt, args)) for dt in ladder]
-        noise = run_one(args.out, name, extra, ladder[0], args, noise=True)
-        ref = results[0][1]
-        for dt, r in results + [(ladder[0], noise)]:
-            row = {"setting": name, "dt": dt, "dt_over_Tc": dt / tc, "dt_over_relax": dt / relax,
-                   "noise_run": int(r is noise), "cost_s": r["cost"], "nslips": r["nslips"],
-                   "critical": r["critical"], "mean": r["mean"], "period": r["period"],
-                   "err_critical": rel(r["critical"], ref["critical"]),
-                   "err_mean": rel(r["mean"], ref["mean"]),
-                   "err_period": rel(r["period"], ref["period"]),
-                   "energy_resid": r["energy"], "max_overlap": r["maxoverlap"], "ok": int(r["ok"])}
-            table.append(row)
 
+def setting_rows(name, args):
+    """The runs of one setting (its timestep ladder and the noise run), one table row each."""
+    _, extra, ladder = SETTINGS[name]
+    mass = float(extra.get("mass", 1.0))
+    tc = contact_period(mass, 5e6)
+    relax = 0.5 * mass / 1e3
+    results = [(dt, run_one(args.out, name, extra, dt, args)) for dt in ladder]
+    noise = run_one(args.out, name, extra, ladder[0], args, noise=True)
+    ref = results[0][1]
+    rows = []
+    for dt, r in results + [(ladder[0], noise)]:
+        row = {"setting": name, "dt": dt, "dt_over_Tc": dt / tc, "dt_over_relax": dt / relax,
+               "noise_run": int(r is noise), "cost_s": r["cost"], "nslips": r["nslips"],
+               "critical": r["critical"], "mean": r["mean"], "period": r["period"],
+               "err_critical": rel(r["critical"], ref["critical"]),
+               "err_mean": rel(r["mean"], ref["mean"]),
+               "err_period": rel(r["period"], ref["period"]),
+               "energy_resid": r["energy"], "max_overlap": r["maxoverlap"], "ok": int(r["ok"])}
+        rows.append(row)
+    return rows
+
+
+def write_csv(table, args):
+    """DIR/accuracy.csv and FIGURES/accuracy.csv"""
     fields = list(table[0].keys())
     for path in (os.path.join(args.out, "accuracy.csv"), os.path.join(args.figures, "accuracy.csv")):
         with open(path, "w", newline="") as f:
@@ -153,6 +158,9 @@ def main():
             for row in table:
                 w.writerow({k: (f"{v:.4g}" if isinstance(v, float) else v) for k, v in row.items()})
 
+
+def markdown(table, args):
+    """The lines of DIR/accuracy.md: one table per setting."""
     md = []
     for name in args.settings.split(","):
         md.append(f"\n**{name}** ({SETTINGS[name][0]}; N_T = {args.NT}, p = {args.p:g}, "
@@ -168,10 +176,85 @@ def main():
                       f"{r['nslips']} | {r['critical']:.4g} | {r['err_critical']:.2%} | {r['mean']:.4g} | "
                       f"{r['err_mean']:.2%} | {r['period']:.4g} | {r['err_period']:.2%} | "
                       f"{r['energy_resid']:.2e} |")
+    return md
+
+
+def main():
+    args = parse_args()
+    os.makedirs(os.path.join(args.out, "runs"), exist_ok=True)
+    os.makedirs(args.figures, exist_ok=True)
+
+    table = []
+    for name in args.settings.split(","):
+        table += setting_rows(name, args)
+    write_csv(table, args)
+    md = markdown(table, args)
     with open(os.path.join(args.out, "accuracy.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     print("\n".join(md))
     plot(table, args)
+
+
+METRICS = (("critical", "err_critical", "C0"), ("mean", "err_mean", "C1"),
+           ("period", "err_period", "C2"), ("energy balance", "energy_resid", "C3"))
+MARKERS = {"paper": "o", "norotation": "s", "mass4": "^"}
+
+
+def stable(r):    # a run that blew up (energy residual above the work) is not plotted here
+    return r["energy_resid"] < 1.0
+
+
+def plot_cost(ax, table, names, noise, args):
+    """(a) the paper's setting: error against cost, each point labelled with dt / T_c"""
+    ref_dt = min(r["dt"] for r in table if r["setting"] == "paper") if "paper" in names else None
+    rows = sorted([r for r in table if r["setting"] == "paper" and not r["noise_run"]
+                   and r["dt"] != ref_dt and stable(r)], key=lambda r: r["cost_s"])
+    for label, col, color in METRICS:
+        ax.loglog([r["cost_s"] for r in rows], [max(r[col], 1e-5) for r in rows], marker="o",
+                  color=color, label=label)
+    for r in rows:
+        ax.annotate(f"T_c/{1 / r['dt_over_Tc']:.0f}", (r["cost_s"], max(r["err_period"], 1e-5)),
+                    textcoords="offset points", xytext=(4, 4), fontsize=7)
+    if noise:
+        ax.axhline(noise, color="gray", lw=0.8, ls="--", label="rerun with 1e-6 velocity noise")
+    ax.set_xlabel("wall-clock cost of the run (s)")
+    ax.set_ylabel("relative error against the finest dt (T_c/160)")
+    ax.set_title(f"paper setting (m = 1): N_T={args.NT}, p={args.p:g}, v_fr={args.vfr:g}, t={args.time:g}",
+                 fontsize=9)
+    ax.legend(fontsize=7)
+
+
+def plot_statistics(ax, table, names, noise):
+    """(b) critical stress and period against dt / T_c for every setting"""
+    for name in names:
+        ref = min(r["dt"] for r in table if r["setting"] == name)
+        rows = [r for r in table if r["setting"] == name and not r["noise_run"] and r["dt"] != ref and stable(r)]
+        for label, col, color in METRICS[:3]:
+            ax.loglog([r["dt_over_Tc"] for r in rows], [max(r[col], 1e-5) for r in rows],
+                      marker=MARKERS[name], color=color, ls="-" if name == "paper" else ":",
+                      label=f"{label} ({name})")
+    if noise:
+        ax.axhline(noise, color="gray", lw=0.8, ls="--", label="rerun with 1e-6 velocity noise (paper)")
+    ax.set_xlabel("dt / contact period T_c = 2 pi sqrt(m_eff/kn)")
+    ax.set_ylabel("relative error against the finest dt")
+    ax.set_title("stick-slip statistics against dt", fontsize=9)
+    ax.legend(fontsize=6, ncol=2)
+
+
+def plot_energy(ax, table, names):
+    """(c) energy balance against dt / T_c; blown-up runs marked"""
+    for name in names:
+        rows = [r for r in table if r["setting"] == name and not r["noise_run"]]
+        ax.loglog([r["dt_over_Tc"] for r in rows], [r["energy_resid"] for r in rows],
+                  marker=MARKERS[name], label=name)
+    x = np.array([0.006, 0.1])
+    ax.loglog(x, 6.0 * x ** 2, "k--", lw=0.8, label="slope 2")
+    ax.axhline(1.0, color="gray", lw=0.6)
+    ax.text(0.0065, 1.5, "above: the run blew up", fontsize=7, color="gray")
+    ax.set_xlabel("dt / contact period T_c")
+    ax.set_ylabel("|work - dissipation - change of energy| / work")
+    ax.set_title("energy balance against dt", fontsize=9)
+    ax.legend(fontsize=8)
 
 
 def plot(table, args):
@@ -179,64 +262,13 @@ def plot(table, args):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
-    metrics = (("critical", "err_critical", "C0"), ("mean", "err_mean", "C1"),
-               ("period", "err_period", "C2"), ("energy balance", "energy_resid", "C3"))
-    markers = {"paper": "o", "norotation": "s", "mass4": "^"}
-    names = [n for n in markers if any(r["setting"] == n for r in table)]
-
-    def stable(r):    # a run that blew up (energy residual above the work) is not plotted here
-        return r["energy_resid"] < 1.0
-
+    names = [n for n in MARKERS if any(r["setting"] == n for r in table)]
     # the spread that is not the timestep's: the paper setting's noise run against its reference
     noise = max((max(r["err_critical"], r["err_mean"], r["err_period"], 1e-5) for r in table
                  if r["setting"] == "paper" and r["noise_run"]), default=None)
-
-    # (a) the paper's setting: error against cost, each point labelled with dt / T_c
-    ref_dt = min(r["dt"] for r in table if r["setting"] == "paper") if "paper" in names else None
-    rows = sorted([r for r in table if r["setting"] == "paper" and not r["noise_run"]
-                   and r["dt"] != ref_dt and stable(r)], key=lambda r: r["cost_s"])
-    for label, col, color in metrics:
-        axes[0].loglog([r["cost_s"] for r in rows], [max(r[col], 1e-5) for r in rows], marker="o",
-                       color=color, label=label)
-    for r in rows:
-        axes[0].annotate(f"T_c/{1 / r['dt_over_Tc']:.0f}", (r["cost_s"], max(r["err_period"], 1e-5)),
-                         textcoords="offset points", xytext=(4, 4), fontsize=7)
-    if noise:
-        axes[0].axhline(noise, color="gray", lw=0.8, ls="--", label="rerun with 1e-6 velocity noise")
-    axes[0].set_xlabel("wall-clock cost of the run (s)")
-    axes[0].set_ylabel("relative error against the finest dt (T_c/160)")
-    axes[0].set_title(f"paper setting (m = 1): N_T={args.NT}, p={args.p:g}, v_fr={args.vfr:g}, t={args.time:g}",
-                      fontsize=9)
-    axes[0].legend(fontsize=7)
-
-    # (b) critical stress and period against dt / T_c for every setting
-    for name in names:
-        ref = min(r["dt"] for r in table if r["setting"] == name)
-        rows = [r for r in table if r["setting"] == name and not r["noise_run"] and r["dt"] != ref and stable(r)]
-        for label, col, color in metrics[:3]:
-            axes[1].loglog([r["dt_over_Tc"] for r in rows], [max(r[col], 1e-5) for r in rows],
-                           marker=markers[name], color=color, ls="-" if name == "paper" else ":",
-                           label=f"{label} ({name})")
-    if noise:
-        axes[1].axhline(noise, color="gray", lw=0.8, ls="--", label="rerun with 1e-6 velocity noise (paper)")
-    axes[1].set_xlabel("dt / contact period T_c = 2 pi sqrt(m_eff/kn)")
-    axes[1].set_ylabel("relative error against the finest dt")
-    axes[1].set_title("stick-slip statistics against dt", fontsize=9)
-    axes[1].legend(fontsize=6, ncol=2)
-
-    # (c) energy balance against dt / T_c; blown-up runs marked
-    for name in names:
-        rows = [r for r in table if r["setting"] == name and not r["noise_run"]]
-        axes[2].loglog([r["dt_over_Tc"] for r in rows], [r["energy_resid"] for r in rows],
-                       marker=markers[name], label=name)
-    x = np.array([0.006, 0.1])
-    axes[2].loglog(x, 6.0 * x ** 2, "k--", lw=0.8, label="slope 2")
-    axes[2].axhline(1.0, color="gray", lw=0.6)
-    axes[2].text(0.0065, 1.5, "above: the run blew up", fontsize=7, color="gray")
-    axes[2].set_xlabel("dt / contact period T_c")
-    axes[2].set_ylabel("|work - dissipation - change of energy| / work")
-    axes[2].set_title("energy balance against dt", fontsize=9)
-    axes[2].legend(fontsize=8)
+    plot_cost(axes[0], table, names, noise, args)
+    plot_statistics(axes[1], table, names, noise)
+    plot_energy(axes[2], table, names)
     fig.tight_layout()
     fig.savefig(os.path.join(args.figures, "accuracy.png"), dpi=75)
 

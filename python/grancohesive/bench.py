@@ -546,8 +546,8 @@ def callgrind_table(s):
                 "those terms, the first three rows the range-0 comparison.")
 
 
-def walls_tables(s):
-    """4. the walls: ours against LAMMPS's granular walls, same deck, same physics (range 0)."""
+def walls_timed(s):
+    """The walls' timed runs, interleaved: the rows of the walls table."""
     args, mode, reps, workdir, log, expected = s.args, s.mode, s.reps, s.workdir, s.log, s.expected
     wall_rows = []
     wscenes = [] if (args.callgrind_only or args.threads_only) else wall_scenes(mode)
@@ -562,27 +562,38 @@ def walls_tables(s):
                  for k, v in res.items()}
             wall_rows += wall_rows_for(sc, np, steps, m)
             expected["walls"] += [sc.label()] * 2
-    # and their instruction counts (post_force of each wall fix, and the whole run)
-    if (not args.no_callgrind and not args.threads_only and shutil.which("valgrind")
-            and shutil.which("callgrind_annotate")):
-        sc = Scene("walls", "walls.in", "nc", 3 if mode == "tiny" else 6)
-        cg_steps = 10 if mode == "tiny" else 100
-        counts = {}
-        for name, fn in WALL_FUNCTION.items():
-            log(f"callgrind: {sc.label()} {name}")
-            counts[name] = callgrind(sc, WALLS[name], fn, cg_steps, workdir)
-        wcg_rows = []
-        for kind in ("plane", "region"):
-            (cf, cr), (gf, gr_) = counts[kind + " coh"], counts[kind + " gr"]
-            wcg_rows.append([sc.key, sc.natoms, kind, fmt(cf, 0), fmt(gf, 0), ratio(cf, gf),
-                             fmt(cr, 0), fmt(gr_, 0), ratio(cr, gr_)])
-            expected["walls_callgrind"].append(sc.label())
-        s.rep.table("walls_callgrind", "The walls: instructions per atom-step (valgrind callgrind)",
-                    ["scene", "atoms", "wall", "coh post_force Ir", "gr post_force Ir",
-                     "post_force coh/gr", "coh Verlet::run Ir", "gr Verlet::run Ir", "run coh/gr"],
-                    wcg_rows, f"{cg_steps} + 5 steps of tests/bench/walls.in, inclusive counts of "
-                    "the wall fix's post_force (FixWallGranCohesive(Region) against "
-                    "FixWallGran(Region)) and of the whole Verlet::run.")
+    return wall_rows
+
+
+def walls_callgrind(s):
+    """The walls' instruction counts (post_force of each wall fix, and the whole run): their
+    table, with valgrind."""
+    args, mode, workdir, log, expected = s.args, s.mode, s.workdir, s.log, s.expected
+    if (args.no_callgrind or args.threads_only or not shutil.which("valgrind")
+            or not shutil.which("callgrind_annotate")):
+        return
+    sc = Scene("walls", "walls.in", "nc", 3 if mode == "tiny" else 6)
+    cg_steps = 10 if mode == "tiny" else 100
+    counts = {}
+    for name, fn in WALL_FUNCTION.items():
+        log(f"callgrind: {sc.label()} {name}")
+        counts[name] = callgrind(sc, WALLS[name], fn, cg_steps, workdir)
+    wcg_rows = []
+    for kind in ("plane", "region"):
+        (cf, cr), (gf, gr_) = counts[kind + " coh"], counts[kind + " gr"]
+        wcg_rows.append([sc.key, sc.natoms, kind, fmt(cf, 0), fmt(gf, 0), ratio(cf, gf),
+                         fmt(cr, 0), fmt(gr_, 0), ratio(cr, gr_)])
+        expected["walls_callgrind"].append(sc.label())
+    s.rep.table("walls_callgrind", "The walls: instructions per atom-step (valgrind callgrind)",
+                ["scene", "atoms", "wall", "coh post_force Ir", "gr post_force Ir",
+                 "post_force coh/gr", "coh Verlet::run Ir", "gr Verlet::run Ir", "run coh/gr"],
+                wcg_rows, f"{cg_steps} + 5 steps of tests/bench/walls.in, inclusive counts of "
+                "the wall fix's post_force (FixWallGranCohesive(Region) against "
+                "FixWallGran(Region)) and of the whole Verlet::run.")
+
+
+def walls_table(s, wall_rows):
+    """The walls' table of times, when there are rows."""
     if wall_rows:
         s.rep.table("walls", "The walls: fix wall/gran/cohesive(/region) (coh) against fix "
                     "wall/gran(/region) granular (gr), same deck, same physics (range 0)",
@@ -597,6 +608,13 @@ def walls_tables(s):
                     "interleaved. Modify: LAMMPS's Modify section (the wall fix and fix nve/sphere); "
                     "wall fix: Modify less that of the run without walls (fix nve/sphere alone, the "
                     "box made periodic in z); run: the whole loop.")
+
+
+def walls_tables(s):
+    """4. the walls: ours against LAMMPS's granular walls, same deck, same physics (range 0)."""
+    wall_rows = walls_timed(s)
+    walls_callgrind(s)
+    walls_table(s, wall_rows)
 
 
 def threads_table_section(s):

@@ -257,6 +257,46 @@ def binned(y, v, width, ymax, start=0.5):
     return mid, out
 
 
+def _phi_panel(ax, phi, width, ymax):
+    """The left panel: the area fraction of the bulk discs against height, one curve per label."""
+    for label, dumps in phi:
+        curves = []
+        for path in dumps:
+            box, c = read_dump(path)
+            t = c["type"].astype(int)
+            r = c["radius"]
+            f = np.pi * r ** 2 / laguerre_areas(c["x"], c["y"], r, box[0][1] - box[0][0])
+            bulk = (t == 1) | (t == 4)
+            curves.append(binned(c["y"][bulk], f[bulk], width, ymax)[1])
+        mid = binned(np.zeros(1), np.zeros(1), width, ymax)[0]
+        ax.plot(np.nanmean(curves, axis=0), mid, "o-", ms=3, label=label)
+    ax.set_xlabel(f"area fraction (bands of {width:g} r)")
+    ax.set_ylabel("height above the wall row (r)")
+    lo = ax.get_xlim()
+    ax.set_xlim(lo[0] - 0.4 * (lo[1] - lo[0]), lo[1])    # room for the legend on the left
+    ax.legend(fontsize=7, loc="upper left")
+
+
+def _move_panel(ax, panel, move, travel, width, ymax, frozen):
+    """One panel of displacement against starting height: the curves of move in panel."""
+    for p, label, pairs in move:
+        if p != panel:
+            continue
+        curves = []
+        for start, end in pairs:
+            _, a = read_dump(start)
+            _, b = read_dump(end)
+            curves.append(binned(a["y"], (b["xu"] - a["xu"]) / travel, width, ymax)[1])
+        mid = binned(np.zeros(1), np.zeros(1), width, ymax)[0]
+        ax.plot(np.nanmean(curves, axis=0), mid, "o-", ms=3, label=label)
+    for h in frozen:
+        ax.axhline(h, color="gray", lw=0.6, ls=":")
+    ax.set_xlim(-0.05, 1.05)
+    ax.set_title(panel, fontsize=9)
+    ax.set_xlabel(f"x displacement / {travel:g}")
+    ax.legend(fontsize=7, loc="upper left")
+
+
 def figure(output, phi=(), move=(), travel=1.0, width=2.0, ymax=16.0, frozen=()):
     """A PNG: on the left the area fraction of the bulk discs against height (phi: (label,
     [dumps]), the mean over the dumps of the per-disc fraction in bins of width r from 0.5 r
@@ -274,39 +314,9 @@ def figure(output, phi=(), move=(), travel=1.0, width=2.0, ymax=16.0, frozen=())
     fig, axes = plt.subplots(1, 1 + len(panels), figsize=(3.2 * (1 + len(panels)), 4.2),
                              sharey=True, squeeze=False)
     axes = axes[0]
-    for label, dumps in phi:
-        curves = []
-        for path in dumps:
-            box, c = read_dump(path)
-            t = c["type"].astype(int)
-            r = c["radius"]
-            f = np.pi * r ** 2 / laguerre_areas(c["x"], c["y"], r, box[0][1] - box[0][0])
-            bulk = (t == 1) | (t == 4)
-            curves.append(binned(c["y"][bulk], f[bulk], width, ymax)[1])
-        mid = binned(np.zeros(1), np.zeros(1), width, ymax)[0]
-        axes[0].plot(np.nanmean(curves, axis=0), mid, "o-", ms=3, label=label)
-    axes[0].set_xlabel(f"area fraction (bands of {width:g} r)")
-    axes[0].set_ylabel("height above the wall row (r)")
-    lo = axes[0].get_xlim()
-    axes[0].set_xlim(lo[0] - 0.4 * (lo[1] - lo[0]), lo[1])    # room for the legend on the left
-    axes[0].legend(fontsize=7, loc="upper left")
+    _phi_panel(axes[0], phi, width, ymax)
     for ax, panel in zip(axes[1:], panels):
-        for p, label, pairs in move:
-            if p != panel:
-                continue
-            curves = []
-            for start, end in pairs:
-                _, a = read_dump(start)
-                _, b = read_dump(end)
-                curves.append(binned(a["y"], (b["xu"] - a["xu"]) / travel, width, ymax)[1])
-            mid = binned(np.zeros(1), np.zeros(1), width, ymax)[0]
-            ax.plot(np.nanmean(curves, axis=0), mid, "o-", ms=3, label=label)
-        for h in frozen:
-            ax.axhline(h, color="gray", lw=0.6, ls=":")
-        ax.set_xlim(-0.05, 1.05)
-        ax.set_title(panel, fontsize=9)
-        ax.set_xlabel(f"x displacement / {travel:g}")
-        ax.legend(fontsize=7, loc="upper left")
+        _move_panel(ax, panel, move, travel, width, ymax, frozen)
     axes[0].set_ylim(0, ymax)
     fig.tight_layout()
     fig.savefig(output, dpi=90)
@@ -315,7 +325,7 @@ def figure(output, phi=(), move=(), travel=1.0, width=2.0, ymax=16.0, frozen=())
 DEFAULT_EDGES = "0.5,2.5,4.5,6.5,8.5,20,35"
 
 
-def main(argv=None):
+def parser():
     ap = argparse.ArgumentParser(prog="python3 -m grancohesive.profiles",
                                  description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="what", required=True)
@@ -347,37 +357,48 @@ def main(argv=None):
     g.add_argument("--dt", type=float, default=1e-4)
     g.add_argument("--tmin", type=float, default=1.0, help="leave out the time before this")
     g.add_argument("--rows", type=int, default=6, help="show the rows 1 .. this")
-    args = ap.parse_args(argv)
-    if args.what == "layers":
-        per = [layer_profile(p, args.vfr, args.dt, args.tmin) for p in args.files]
-        print(f"initial row\tvx / vfr (from t = {args.tmin:g})\tshare of time above 0.5 vfr\tvx / vfr per file")
-        for c in range(args.rows):
-            u = [row[0][c] if c < len(row[0]) else float("nan") for row in per]
-            f = [row[1][c] if c < len(row[1]) else float("nan") for row in per]
-            print(f"{c + 1}\t{_fmt(*mean_se(u)[:2])}\t{_fmt(*mean_se(f)[:2], 2)}\t"
-                  + " ".join(f"{v:.3f}" for v in u))
-        return 0
-    if args.what == "figure":
-        figure(args.output, [(label, dumps.split(",")) for label, dumps in args.phi],
-               [(p, label, [tuple(q.split(":")) for q in pairs.split(",")])
-                for p, label, pairs in args.move],
-               args.travel, args.width, args.ymax,
-               [float(v) for v in args.frozen.split(",") if v])
-        return 0
-    edges = [float(v) for v in args.edges.split(",")]
-    names = [f"[{a:g}, {b:g})" for a, b in zip(edges, edges[1:])]
-    if args.what == "structure":
-        per = [structure(p, edges, args.frozen) for p in args.dumps]
-        print("band (r above the wall row)\tdiscs\tarea fraction\tcontacts per disc\t"
-              "contacts across its lower edge per r\tarea fraction per dump")
-        for k, name in enumerate(names):
-            n = mean_se([row[k][0] for row in per])
-            phi = mean_se([row[k][1] for row in per])
-            z = mean_se([row[k][2] for row in per])
-            a = mean_se([row[k][3] for row in per])
-            print(f"{name}\t{n[0]:.1f}\t{_fmt(*phi[:2])}\t{_fmt(z[0], z[1], 2)}\t{_fmt(*a[:2])}\t"
-                  + " ".join(f"{row[k][1]:.3f}" for row in per))
-        return 0
+    return ap
+
+
+def layers_main(args):
+    """layers: per initial row, over the files."""
+    per = [layer_profile(p, args.vfr, args.dt, args.tmin) for p in args.files]
+    print(f"initial row\tvx / vfr (from t = {args.tmin:g})\tshare of time above 0.5 vfr\tvx / vfr per file")
+    for c in range(args.rows):
+        u = [row[0][c] if c < len(row[0]) else float("nan") for row in per]
+        f = [row[1][c] if c < len(row[1]) else float("nan") for row in per]
+        print(f"{c + 1}\t{_fmt(*mean_se(u)[:2])}\t{_fmt(*mean_se(f)[:2], 2)}\t"
+              + " ".join(f"{v:.3f}" for v in u))
+    return 0
+
+
+def figure_main(args):
+    """figure: the PNG of figure() from the command line's curves."""
+    figure(args.output, [(label, dumps.split(",")) for label, dumps in args.phi],
+           [(p, label, [tuple(q.split(":")) for q in pairs.split(",")])
+            for p, label, pairs in args.move],
+           args.travel, args.width, args.ymax,
+           [float(v) for v in args.frozen.split(",") if v])
+    return 0
+
+
+def structure_main(args, edges, names):
+    """structure: per band, over the dumps."""
+    per = [structure(p, edges, args.frozen) for p in args.dumps]
+    print("band (r above the wall row)\tdiscs\tarea fraction\tcontacts per disc\t"
+          "contacts across its lower edge per r\tarea fraction per dump")
+    for k, name in enumerate(names):
+        n = mean_se([row[k][0] for row in per])
+        phi = mean_se([row[k][1] for row in per])
+        z = mean_se([row[k][2] for row in per])
+        a = mean_se([row[k][3] for row in per])
+        print(f"{name}\t{n[0]:.1f}\t{_fmt(*phi[:2])}\t{_fmt(z[0], z[1], 2)}\t{_fmt(*a[:2])}\t"
+              + " ".join(f"{row[k][1]:.3f}" for row in per))
+    return 0
+
+
+def displacement_main(ap, args, edges, names):
+    """displacement: per band, over the START END pairs."""
     if len(args.pairs) % 2:
         ap.error("displacement: START END in pairs")
     pairs = list(zip(args.pairs[0::2], args.pairs[1::2]))
@@ -390,6 +411,20 @@ def main(argv=None):
         u = mean_se(values)
         print(f"{name}\t{n[0]:.1f}\t{_fmt(*u[:2])}\t" + " ".join(f"{v:.3f}" for v in values))
     return 0
+
+
+def main(argv=None):
+    ap = parser()
+    args = ap.parse_args(argv)
+    if args.what == "layers":
+        return layers_main(args)
+    if args.what == "figure":
+        return figure_main(args)
+    edges = [float(v) for v in args.edges.split(",")]
+    names = [f"[{a:g}, {b:g})" for a, b in zip(edges, edges[1:])]
+    if args.what == "structure":
+        return structure_main(args, edges, names)
+    return displacement_main(ap, args, edges, names)
 
 
 if __name__ == "__main__":

@@ -169,12 +169,102 @@ def read_rows(path):
         return list(csv.DictReader(fh))
 
 
-def measure(args):
+def cell_name(nt, nz, scene):
+    """the cell column of the CSV: NTxNZ, pack3d: pack3d-nc"""
+    return f"pack3d-{nt}" if scene == "pack3d" else f"{nt}x{nz}"
+
+
+def plan(args):
+    """(cells from the smallest up, ranks, steps, reps) of the series (--tiny: its own)"""
     cells = [(6, 4)] if args.tiny else parse_cells(args.cells)
     ranks = [1, 2] if args.tiny else [int(r) for r in args.ranks.split(",")]
     steps = 5 if args.tiny else args.steps
     reps = 1 if args.tiny else args.reps
     cells.sort(key=lambda c: atoms_of(*c, args.scene))
+    return cells, ranks, steps, reps
+
+
+def too_big(name, natoms, mb_per_atom, limit_gb):
+    """Whether the cell's memory, predicted from the largest run so far, passes the limit (said)."""
+    if mb_per_atom is None:
+        return False
+    predicted = mb_per_atom * natoms * 1.6 / 1024.0   # ghosts and slack at 16 ranks
+    if predicted > limit_gb:
+        print(f"scaling: {name} ({natoms} spheres) skipped: predicted {predicted:.1f} GB "
+              f"> --mem-limit-gb {limit_gb}", flush=True)
+        return True
+    return False
+
+
+def timed_run(nt, nz, np_, steps, rep, scene, root):
+    """One run in a fresh folder: (its CSV row or None when it failed, failures counted)."""
+    name, natoms = cell_name(nt, nz, scene), atoms_of(nt, nz, scene)
+    t0, l0 = time.time(), load1()
+    with tempfile.TemporaryDirectory(prefix="scaling-", dir=root) as work:
+        try:
+            row = run_one(nt, nz, np_, steps, work, scene)
+        except (RuntimeError, OSError) as exc:
+            print(f"scaling: {name} on {np_} ranks failed: {exc}", flush=True)
+            return None, 1
+    row.update(cell=name, NT=nt, NZ=nz, rep=rep, load1_start=l0,
+               seconds=round(time.time() - t0, 1))
+    if row["atoms"] != natoms:
+        print(f"scaling: {name}: {row['atoms']} atoms, expected {natoms}", flush=True)
+        return row, 1
+    return row, 0
+
+
+def say_run(name, natoms, np_, row, total_mb):
+    """The line of one run: grid, counts, memory, loop time, load."""
+    print(f"scaling: {name} {natoms} spheres, {np_} ranks ({row['grid_x']}x{row['grid_y']}x"
+          f"{row['grid_z']}): Nlocal {row['nlocal_ave']:.0f} Nghost {row['nghost_ave']:.0f} "
+          f"(max {row['nghost_max']:.0f}), memory {row['mem_max_mb']:.0f} MB/rank max, "
+          f"{total_mb:.0f} MB total, loop {row['loop_wall_s']:.2f} s at {row['cpu_pct']:.0f}% CPU, "
+          f"load {row['load1_start']:.1f}, {row['seconds']:.0f} s", flush=True)
+
+
+def run_cells(args, cells, ranks, steps, reps, done, fh, writer):
+    """Every (cell, rep, ranks) not done, a row written as each run ends: the failures."""
+    mb_per_atom = None    # the largest run so far: MB per (local + ghost) atom
+    failures = 0
+    root = args.scratch or None
+    if root:
+        os.makedirs(root, exist_ok=True)
+    for nt, nz in cells:
+        name, natoms = cell_name(nt, nz, args.scene), atoms_of(nt, nz, args.scene)
+        if too_big(name, natoms, mb_per_atom, args.mem_limit_gb):
+            continue
+        for rep in range(reps):
+            for np_ in ranks:
+                if (name, np_, rep) in done:
+                    continue
+                row, failed = timed_run(nt, nz, np_, steps, rep, args.scene, root)
+                failures += failed
+                if row is None:
+                    continue
+                writer.writerow({k: row.get(k, "") for k in FIELDS})
+                fh.flush()
+                total_mb = row["mem_avg_mb"] * np_
+                per = total_mb / (natoms + np_ * row["nghost_ave"])
+                mb_per_atom = per if mb_per_atom is None else max(mb_per_atom, per)
+                say_run(name, natoms, np_, row, total_mb)
+    return failures
+
+
+def missing_runs(args, cells, ranks, reps):
+    """The (cell, ranks, rep) of the series that the CSV lacks (said)."""
+    rows = read_rows(args.out)
+    want = {(cell_name(nt, nz, args.scene), r, k)
+            for nt, nz in cells for r in ranks for k in range(reps)}
+    have = {(r["cell"], int(r["ranks"]), int(r["rep"])) for r in rows}
+    missing = sorted(want - have)
+    if missing:
+        print(f"scaling: {len(missing)} runs missing from {args.out}: {missing}", flush=True)
+    return missing
+
+
+def measure(args):
+    cells, ranks, steps, reps = plan(args)
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     old = read_rows(args.out) if args.resume else []
     done = {(r["cell"], int(r["ranks"]), int(r["rep"])) for r in old}
@@ -184,54 +274,8 @@ def measure(args):
         for r in old:
             writer.writerow({k: r.get(k, "") for k in FIELDS})
         fh.flush()
-        mb_per_atom = None    # the largest run so far: MB per (local + ghost) atom
-        failures = 0
-        root = args.scratch or None
-        if root:
-            os.makedirs(root, exist_ok=True)
-        for nt, nz in cells:
-            name = f"pack3d-{nt}" if args.scene == "pack3d" else f"{nt}x{nz}"
-            natoms = atoms_of(nt, nz, args.scene)
-            if mb_per_atom is not None:
-                predicted = mb_per_atom * natoms * 1.6 / 1024.0   # ghosts and slack at 16 ranks
-                if predicted > args.mem_limit_gb:
-                    print(f"scaling: {name} ({natoms} spheres) skipped: predicted {predicted:.1f} GB "
-                          f"> --mem-limit-gb {args.mem_limit_gb}", flush=True)
-                    continue
-            for rep in range(reps):
-                for np_ in ranks:
-                    if (name, np_, rep) in done:
-                        continue
-                    t0, l0 = time.time(), load1()
-                    with tempfile.TemporaryDirectory(prefix="scaling-", dir=root) as work:
-                        try:
-                            row = run_one(nt, nz, np_, steps, work, args.scene)
-                        except (RuntimeError, OSError) as exc:
-                            print(f"scaling: {name} on {np_} ranks failed: {exc}", flush=True)
-                            failures += 1
-                            continue
-                    row.update(cell=name, NT=nt, NZ=nz, rep=rep, load1_start=l0,
-                               seconds=round(time.time() - t0, 1))
-                    if row["atoms"] != natoms:
-                        print(f"scaling: {name}: {row['atoms']} atoms, expected {natoms}", flush=True)
-                        failures += 1
-                    writer.writerow({k: row.get(k, "") for k in FIELDS})
-                    fh.flush()
-                    total_mb = row["mem_avg_mb"] * np_
-                    per = total_mb / (natoms + np_ * row["nghost_ave"])
-                    mb_per_atom = per if mb_per_atom is None else max(mb_per_atom, per)
-                    print(f"scaling: {name} {natoms} spheres, {np_} ranks ({row['grid_x']}x{row['grid_y']}x"
-                          f"{row['grid_z']}): Nlocal {row['nlocal_ave']:.0f} Nghost {row['nghost_ave']:.0f} "
-                          f"(max {row['nghost_max']:.0f}), memory {row['mem_max_mb']:.0f} MB/rank max, "
-                          f"{total_mb:.0f} MB total, loop {row['loop_wall_s']:.2f} s at {row['cpu_pct']:.0f}% CPU, "
-                          f"load {l0:.1f}, {row['seconds']:.0f} s", flush=True)
-    rows = read_rows(args.out)
-    want = {(f"pack3d-{nt}" if args.scene == "pack3d" else f"{nt}x{nz}", r, k)
-            for nt, nz in cells for r in ranks for k in range(reps)}
-    have = {(r["cell"], int(r["ranks"]), int(r["rep"])) for r in rows}
-    missing = sorted(want - have)
-    if missing:
-        print(f"scaling: {len(missing)} runs missing from {args.out}: {missing}", flush=True)
+        failures = run_cells(args, cells, ranks, steps, reps, done, fh, writer)
+    missing = missing_runs(args, cells, ranks, reps)
     return 1 if failures or (missing and args.tiny) else 0
 
 

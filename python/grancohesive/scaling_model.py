@@ -747,6 +747,13 @@ def figures(folder, counts, ab, rcs, far, curves, wcurves):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     os.makedirs(folder, exist_ok=True)
+    ghosts_figure(plt, folder, counts, ab, rcs, far)
+    for kind in ("strong", "weak"):
+        scaling_figure(plt, folder, kind, curves, wcurves)
+
+
+def ghosts_figure(plt, folder, counts, ab, rcs, far):
+    """scaling_ghosts.png: ghosts per rank against atoms per rank, measured, counted and fitted."""
     a, b = ab
     fig, ax = plt.subplots(figsize=(5.5, 3.8), dpi=100)
     for cell, rs in by_cell(counts):
@@ -770,30 +777,43 @@ def figures(folder, counts, ab, rcs, far, curves, wcurves):
     fig.tight_layout()
     fig.savefig(os.path.join(folder, "scaling_ghosts.png"))
     plt.close(fig)
-    for kind in ("strong", "weak"):
-        fig, axs = plt.subplots(1, 2, figsize=(9, 3.6), dpi=100, sharey=True)
-        for ax, net in zip(axs, NETWORKS):
-            if kind == "strong":
-                for k, (cell, N, label) in enumerate(CELLS):
-                    ts, _ = curves[(cell, net)]
-                    ax.plot(RANKS, [ts[0] / t for t in ts], "o-", ms=3, color=f"C{k}", label=label)
-                    if net == "InfiniBand HDR":
-                        ts, _ = curves[(cell, "HDR twolevel")]
-                        ax.plot(RANKS, [ts[0] / t for t in ts], "--", lw=1, color=f"C{k}",
-                                label="  same, compact node blocks" if k == 0 else None)
-                ax.plot(RANKS, RANKS, "k:", lw=1, label="ideal")
-                ax.set_yscale("log", base=2)
-            else:
-                for nn in WEAK:
-                    ax.plot(RANKS, [100 * e for e in wcurves[(nn, net)]], "o-", ms=3, label=f"{nn} atoms per rank")
-                ax.set_ylim(0, 105)
-            ax.axvline(RANKS_PER_NODE, color="gray", lw=0.8, ls="--")
-            ax.set_xscale("log", base=2)
-            ax.set_title(f"{kind} scaling, {net} (model)", fontsize=9)
-            ax.set_xlabel("MPI ranks (32 per node; grey line: one node)")
-            ax.grid(alpha=0.3, which="both")
-        axs[0].set_ylabel("speedup over 1 rank" if kind == "strong" else "efficiency t(1)/t(P) %")
-        axs[0].legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(os.path.join(folder, f"scaling_{kind}.png"))
-        plt.close(fig)
+
+
+def strong_panel(ax, net, curves):
+    """The speedup over 1 rank of each cell on network net (and with compact node blocks)."""
+    for k, (cell, N, label) in enumerate(CELLS):
+        ts, _ = curves[(cell, net)]
+        ax.plot(RANKS, [ts[0] / t for t in ts], "o-", ms=3, color=f"C{k}", label=label)
+        if net == "InfiniBand HDR":
+            ts, _ = curves[(cell, "HDR twolevel")]
+            ax.plot(RANKS, [ts[0] / t for t in ts], "--", lw=1, color=f"C{k}",
+                    label="  same, compact node blocks" if k == 0 else None)
+    ax.plot(RANKS, RANKS, "k:", lw=1, label="ideal")
+    ax.set_yscale("log", base=2)
+
+
+def weak_panel(ax, net, wcurves):
+    """The weak-scaling efficiency of each size per rank on network net."""
+    for nn in WEAK:
+        ax.plot(RANKS, [100 * e for e in wcurves[(nn, net)]], "o-", ms=3, label=f"{nn} atoms per rank")
+    ax.set_ylim(0, 105)
+
+
+def scaling_figure(plt, folder, kind, curves, wcurves):
+    """scaling_strong.png or scaling_weak.png: one panel per network (model)."""
+    fig, axs = plt.subplots(1, 2, figsize=(9, 3.6), dpi=100, sharey=True)
+    for ax, net in zip(axs, NETWORKS):
+        if kind == "strong":
+            strong_panel(ax, net, curves)
+        else:
+            weak_panel(ax, net, wcurves)
+        ax.axvline(RANKS_PER_NODE, color="gray", lw=0.8, ls="--")
+        ax.set_xscale("log", base=2)
+        ax.set_title(f"{kind} scaling, {net} (model)", fontsize=9)
+        ax.set_xlabel("MPI ranks (32 per node; grey line: one node)")
+        ax.grid(alpha=0.3, which="both")
+    axs[0].set_ylabel("speedup over 1 rank" if kind == "strong" else "efficiency t(1)/t(P) %")
+    axs[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, f"scaling_{kind}.png"))
+    plt.close(fig)
