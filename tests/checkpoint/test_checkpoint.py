@@ -217,6 +217,18 @@ def refused(deck, folder, variables, messages, what):
 def settings(args, top):
     v = {"NT": 5, "steps": 300, "restartevery": 100, "thermo": 100, "layerevery": 100}
     cell = os.path.join(top, "cell")
+    r1, r2 = settings_records(cell, v)
+    resume = dict(v, resume="shearcell.restart.2")
+    refused_each_setting(cell, resume)
+    refused_other_changes(cell, resume)
+    refused_missing_files(top, cell, v, resume, r1, r2)
+    refused_other_dimension(top, cell, resume)
+    resumes_with_free_changes(top, cell, resume)
+
+
+def settings_records(cell, v):
+    """The run whose restart files the resumes below take: its files of steps 200 and 300,
+    and the record of step 200's settings; the two restart files (.1 and .2)"""
     run(DECK2, cell, v, 1)       # restart files of steps 100 and 300 (.1), 200 (.2), with records
     r1, r2 = (os.path.join(cell, f"shearcell.restart.{i}") for i in (1, 2))
     check(lammps_run.restart_step(r2) == 200 and lammps_run.restart_step(r1) == 300,
@@ -225,8 +237,11 @@ def settings(args, top):
     check("variable rs_wasstep string 200" in record and "variable rs_wasname index dim NT NZ p vfr dt" in record
           and "variable rs_was index 2 5 4 1e4 0.5 1e-4" in record,
           "shearcell.restart.2.settings: the step and the settings as LAMMPS index variables")
-    resume = dict(v, resume="shearcell.restart.2")
-    # every setting that defines the cell, changed alone: the error names it with both values
+    return r1, r2
+
+
+def refused_each_setting(cell, resume):
+    """every setting that defines the cell, changed alone: the error names it with both values"""
     changed = [("NT", 5, 7), ("NZ", 4, 6), ("p", "1e4", "2e4"), ("vfr", 0.5, 1), ("dt", "1e-4", "5e-5"),
                ("mass", "1.0", 2), ("kn", "5e6", "1e6"), ("gamman", "1e3", 500), ("range", 0.05, 0.1),
                ("gammas", 30, 10), ("mu", 0.5, 0.3), ("dashpot", 1, 0), ("attract", 1, 0), ("friction", 1, 0),
@@ -239,6 +254,11 @@ def settings(args, top):
                 [f"ERROR: in.shearcell: resume = shearcell.restart.2: {name} = {was} in the restart file "
                  f"(its settings record shearcell.restart.2.settings), {name} = {now} in this run",
                  "1 setting(s) of the cell differ"], f"{name} {was} -> {now}")
+
+
+def refused_other_changes(cell, resume):
+    """two settings at once (packing poured brings settle along), dim, and a setting left out
+    of the resume's command line: each named with both values"""
     refused(DECK2, cell, dict(resume, packing="poured"),
             ["packing = lattice in the restart file", "packing = poured in this run",
              "settle = 0 in the restart file", "settle = 500000 in this run", "2 setting(s) of the cell differ"],
@@ -252,7 +272,11 @@ def settings(args, top):
     # the deck's own defaults count too: a setting left out of the resume's command line
     refused(DECK2, cell, {k: val for k, val in resume.items() if k != "layerevery"},
             ["layerevery = 100 in the restart file", "layerevery = 0 in this run"], "layerevery left out")
-    # the files a resume needs
+
+
+def refused_missing_files(top, cell, v, resume, r1, r2):
+    """the files a resume needs: the restart file, its record, wall.dat, layers.dat, each
+    missing in turn (in a folder filled one file at a time), and the record of another file"""
     refused(DECK2, cell, dict(v, resume="shearcell.restart.7"),
             ["ERROR: in.shearcell: resume = shearcell.restart.7: no such file"], "a restart file that is not there")
     bare = os.path.join(top, "bare")
@@ -270,7 +294,10 @@ def settings(args, top):
         shutil.copy(r1 + ".settings", os.path.join(bare, "shearcell.restart.2.settings"))
     refused(DECK2, bare, resume, ["resume = shearcell.restart.2 is of step 200 and its settings record "
                                   "shearcell.restart.2.settings of step 300"], "the record of another restart file")
-    # 3D into the 2D deck and 2D into the 3D deck: refused before a file is touched
+
+
+def refused_other_dimension(top, cell, resume):
+    """3D into the 2D deck and 2D into the 3D deck: refused before a file is touched"""
     cell3 = os.path.join(top, "cell3d")
     v3 = {"NT": 5, "NZ": 3, "steps": 200, "restartevery": 100, "thermo": 100, "layerevery": 100, "shearcell": DECK2}
     run(DECK3, cell3, v3, 1)
@@ -282,8 +309,11 @@ def settings(args, top):
             ["ERROR: in.shearcell: resume = shearcell.restart.2 holds a 2D cell (dim = 2 in "
              "shearcell.restart.2.settings) and this run is 3D (dim = 3): resume a 3D cell with in.shearcell3d, "
              "a 2D cell with in.shearcell"], "a 2D restart file given to in.shearcell3d")
-    # what a resume may change: steps, restartevery (at a chunk end of it), thermo; the numbers
-    # compare by value (1e-4 is 0.0001, 1e4 is 10000)
+
+
+def resumes_with_free_changes(top, cell, resume):
+    """what a resume may change: steps, restartevery (at a chunk end of it), thermo; the
+    numbers compare by value (1e-4 is 0.0001, 1e4 is 10000)"""
     ok = os.path.join(top, "free")
     shutil.copytree(cell, ok)
     code, out = run(DECK2, ok, dict(resume, steps=400, restartevery=200, thermo=50, dt="0.0001", p=10000), 1,
