@@ -49,7 +49,7 @@ def trouble(text):
     return sorted(found)
 
 
-def main():
+def parse_args():
     ap = argparse.ArgumentParser()
     ap.add_argument("deck")
     ap.add_argument("--np", type=int, default=1)
@@ -64,8 +64,77 @@ def main():
     ap.add_argument("--atol", type=float, default=0.0)
     ap.add_argument("--min-diff", type=float)
     ap.add_argument("--ignore", action="append", default=[])
-    args = ap.parse_args()
+    return ap.parse_args()
 
+
+def check_first(first, out):
+    """--first: the report is in the output, and no trouble comes wholly before it"""
+    failures = []
+    m = re.search(first, out, re.MULTILINE)
+    if not m:
+        failures.append(f"output lacks {first!r}")
+    else:
+        # trouble wholly before the report (an ERROR line holding the report is the report)
+        for start, end, what in trouble(out):
+            if end <= m.start():
+                failures.append(f"{what[:120]!r} comes before {first!r}")
+                break
+        print(f"first report: {m.group(0)[:200]}")
+        later = [what[:80] for start, end, what in trouble(out) if start > m.end()]
+        print(f"after it: {later[:3] if later else 'nothing else went wrong'}")
+    return failures
+
+
+def check_finite(rows, out):
+    """--finite: thermo rows, all of them finite, and no sign of trouble in the output"""
+    failures = []
+    bad = [(h, v) for h, v in rows if not all(math.isfinite(x) for x in v)]
+    if bad or not rows:
+        failures.append(f"{len(bad)} thermo rows with nan or inf (of {len(rows)})")
+    signs = trouble(out)
+    if signs:
+        failures.append(f"the output shows {signs[0][2][:120]!r}")
+    return failures
+
+
+def check_bounds(bounds, rows):
+    """--bound: each column is there and |value| <= its limit in every row that has it"""
+    failures = []
+    for col, limit in bounds:
+        values = [v[h.index(col)] for h, v in rows if col in h]
+        if not values:
+            failures.append(f"no thermo column {col}")
+            continue
+        worst = max(abs(x) if math.isfinite(x) else math.inf for x in values)
+        print(f"bound: max |{col}| = {worst:.4g} over {len(values)} rows (limit {limit})")
+        if not worst <= float(limit):
+            failures.append(f"max |{col}| = {worst:.4g} exceeds {limit}")
+    return failures
+
+
+def check_comparison(args, rows):
+    """--compare-var: the rerun with the variables changed succeeds, and its thermo agrees
+    with rows within the tolerance (and differs by at least --min-diff)"""
+    failures = []
+    with scratch() as work2:
+        changed = dict(args.compare_var)
+        variables = [[k, v] for k, v in args.var if k not in changed] + args.compare_var
+        rc2, out2 = run(args.deck, args.np, variables, work2)
+    if rc2 != 0 or "Total wall time" not in out2:
+        failures.append(f"the run with {args.compare_var} failed:\n{out2[-2000:]}")
+    else:
+        what = f"{args.np} rank(s): {args.var} against {variables}"
+        msgs, worst = compare(rows, thermo_rows(out2), args.rtol, args.atol, what, args.ignore,
+                              match="step")
+        failures += msgs
+        if args.min_diff is not None and worst < args.min_diff:
+            failures.append(f"largest difference {worst:.3e} below {args.min_diff:g}: "
+                            "the comparison measures nothing")
+    return failures
+
+
+def main():
+    args = parse_args()
     failures = []
     with scratch() as work:
         rc, out = run(args.deck, args.np, args.var, work)
@@ -76,50 +145,13 @@ def main():
         if not re.search(pattern, out, re.MULTILINE):
             failures.append(f"output lacks {pattern!r}")
     if args.first:
-        m = re.search(args.first, out, re.MULTILINE)
-        if not m:
-            failures.append(f"output lacks {args.first!r}")
-        else:
-            # trouble wholly before the report (an ERROR line holding the report is the report)
-            for start, end, what in trouble(out):
-                if end <= m.start():
-                    failures.append(f"{what[:120]!r} comes before {args.first!r}")
-                    break
-            print(f"first report: {m.group(0)[:200]}")
-            later = [what[:80] for start, end, what in trouble(out) if start > m.end()]
-            print(f"after it: {later[:3] if later else 'nothing else went wrong'}")
+        failures += check_first(args.first, out)
     rows = thermo_rows(out)
     if args.finite:
-        bad = [(h, v) for h, v in rows if not all(math.isfinite(x) for x in v)]
-        if bad or not rows:
-            failures.append(f"{len(bad)} thermo rows with nan or inf (of {len(rows)})")
-        signs = trouble(out)
-        if signs:
-            failures.append(f"the output shows {signs[0][2][:120]!r}")
-    for col, limit in args.bound:
-        values = [v[h.index(col)] for h, v in rows if col in h]
-        if not values:
-            failures.append(f"no thermo column {col}")
-            continue
-        worst = max(abs(x) if math.isfinite(x) else math.inf for x in values)
-        print(f"bound: max |{col}| = {worst:.4g} over {len(values)} rows (limit {limit})")
-        if not worst <= float(limit):
-            failures.append(f"max |{col}| = {worst:.4g} exceeds {limit}")
+        failures += check_finite(rows, out)
+    failures += check_bounds(args.bound, rows)
     if args.compare_var:
-        with scratch() as work2:
-            changed = dict(args.compare_var)
-            variables = [[k, v] for k, v in args.var if k not in changed] + args.compare_var
-            rc2, out2 = run(args.deck, args.np, variables, work2)
-        if rc2 != 0 or "Total wall time" not in out2:
-            failures.append(f"the run with {args.compare_var} failed:\n{out2[-2000:]}")
-        else:
-            what = f"{args.np} rank(s): {args.var} against {variables}"
-            msgs, worst = compare(rows, thermo_rows(out2), args.rtol, args.atol, what, args.ignore,
-                                  match="step")
-            failures += msgs
-            if args.min_diff is not None and worst < args.min_diff:
-                failures.append(f"largest difference {worst:.3e} below {args.min_diff:g}: "
-                                "the comparison measures nothing")
+        failures += check_comparison(args, rows)
     return finish(failures)
 
 
