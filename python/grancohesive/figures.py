@@ -27,7 +27,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from grancohesive import stickslip  # noqa: E402
+from grancohesive import lammps_run, stickslip  # noqa: E402
 from grancohesive.table import read_rows, where_option  # noqa: E402
 
 
@@ -60,20 +60,10 @@ def trace(args):
 
 def read_chunks(path):
     """fix ave/chunk file -> steps (n), values (n, nchunks) of the last column."""
-    steps, blocks, cur = [], [], None
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#"):
-                continue
-            w = line.split()
-            if len(w) == 3 and not line.startswith(" "):
-                steps.append(int(w[0]))
-                cur = []
-                blocks.append(cur)
-            elif cur is not None and w:
-                cur.append(float(w[-1]))
-    n = min(len(b) for b in blocks)
-    return np.array(steps), np.array([b[:n] for b in blocks])
+    steps, blocks = lammps_run.chunk_blocks(path)
+    values = [[float(row[-1]) for row in b] for b in blocks]
+    n = min(len(v) for v in values)
+    return np.array(steps), np.array([v[:n] for v in values])
 
 
 def layers(args):

@@ -226,6 +226,23 @@ def thermo_rows(text):
     return rows
 
 
+def chunk_blocks(path):
+    """A fix ave/chunk file: (steps, blocks), one block per output step, each the list of its
+    chunks' rows split into words (the chunk's index first)."""
+    steps, blocks = [], []
+    with open(path) as f:
+        for line in f:
+            words = line.split()
+            if line.startswith("#") or not words:
+                continue
+            if len(words) == 3 and not line.startswith(" "):    # "step nchunks total"
+                steps.append(int(words[0]))
+                blocks.append([])
+            elif blocks:
+                blocks[-1].append(words)
+    return steps, blocks
+
+
 def thermo(text):
     """All thermo rows of all runs, as lists of floats."""
     return [values for _, values in thermo_rows(text)]

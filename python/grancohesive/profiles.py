@@ -44,6 +44,8 @@ import warnings
 
 import numpy as np
 
+from grancohesive import lammps_run
+
 
 def read_dump(path):
     """(box, columns) of a LAMMPS text dump of one step: box[(lo, hi)] per dimension,
@@ -196,18 +198,8 @@ def displacement(start, end, edges):
 def read_layers(path):
     """(steps, vx) of a layers.dat (fix ave/chunk of in.shearcell, layerevery > 0): vx[k, c] is
     the mean vx of initial row c + 1 at the k-th step (NaN where the row has no mobile disc)."""
-    steps, rows, block = [], [], None
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#"):
-                continue
-            w = line.split()
-            if len(w) == 3 and not line.startswith(" "):
-                steps.append(int(w[0]))
-                block = []
-                rows.append(block)
-            else:
-                block.append(float(w[2]) if int(w[1]) > 0 else float("nan"))
+    steps, blocks = lammps_run.chunk_blocks(path)
+    rows = [[float(w[2]) if int(w[1]) > 0 else float("nan") for w in b] for b in blocks]
     width = max(len(b) for b in rows)
     vx = np.full((len(rows), width), np.nan)
     for k, b in enumerate(rows):

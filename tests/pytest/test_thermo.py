@@ -1,5 +1,6 @@
 """LAMMPS's screen and log output: the thermo tables of every run (grancohesive.lammps_run:
-thermo_rows, thermo, by_step, compare) and the last step a run's output files reached
+thermo_rows, thermo, by_step, compare; chunk_blocks, the blocks of a fix ave/chunk file) and
+the last step a run's output files reached
 (grancohesive.sweep.last_step)."""
 import pytest
 
@@ -92,3 +93,32 @@ def test_last_step_of_an_output_file(tmp_path):
                     "1000 0.1 5.5 10000\n2000 0.2 6.5 10000\n3000 0.3 7.5\n")
     assert sweep.last_step(str(wall)) == 2000      # a row cut short is not the last row
     assert sweep.last_step(str(tmp_path / "none")) is None
+
+
+CHUNKS = """# Chunk-averaged data for fix rowout and group mobile
+# Timestep Number-of-chunks Total-count
+# Chunk Ncount vx
+0 3 49
+  1 7 0
+
+  2 7 0.5
+  3 0 0
+100 2 49
+  1 7 0.25
+  2 7 -1.5e-02
+"""
+
+
+def test_chunk_blocks_one_block_per_step_rows_split(tmp_path):
+    path = tmp_path / "layers.dat"
+    path.write_text(CHUNKS)
+    steps, blocks = lammps_run.chunk_blocks(str(path))
+    assert steps == [0, 100]
+    assert blocks == [[["1", "7", "0"], ["2", "7", "0.5"], ["3", "0", "0"]],
+                      [["1", "7", "0.25"], ["2", "7", "-1.5e-02"]]]
+
+
+def test_chunk_blocks_of_an_empty_file(tmp_path):
+    path = tmp_path / "layers.dat"
+    path.write_text("# Chunk-averaged data\n# Timestep Number-of-chunks Total-count\n")
+    assert lammps_run.chunk_blocks(str(path)) == ([], [])
