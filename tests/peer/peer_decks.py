@@ -116,6 +116,16 @@ def formula(token):
     return "(" + re.sub(r"\$([A-Za-z0-9_])", r"v_\1", token) + ")"
 
 
+def coefficient_variables(prefix, kn, gn, xt, xmu):
+    """The equal-style variables prefix_kn, _gn, _xt, _gs (= xt gn) and _mu the rewritten deck
+    gives both sides' coefficients from."""
+    return [f"variable {prefix}_kn equal {kn}",
+            f"variable {prefix}_gn equal {gn}",
+            f"variable {prefix}_xt equal {xt}",
+            f"variable {prefix}_gs equal v_{prefix}_xt*v_{prefix}_gn",
+            f"variable {prefix}_mu equal {xmu}"]
+
+
 def mapping(style, args, meff, prefix="peer", friction=True, what="pair_style"):
     """Variable definitions (prefix_kn, _gn, _xt, _gs, _mu) for the mapped coefficients of a
     gran/* pair style line, or of a wall/gran(/region) fix's classic style (what); without
@@ -128,11 +138,7 @@ def mapping(style, args, meff, prefix="peer", friction=True, what="pair_style"):
     xt = "0.5" if gammat == "NULL" else f"{formula(gammat)}/{gn}"
     if not friction:
         xt, xmu = "0", "0"
-    return [f"variable {prefix}_kn equal {formula(kn)}",
-            f"variable {prefix}_gn equal {gn}*({meff})",
-            f"variable {prefix}_xt equal {xt}",
-            f"variable {prefix}_gs equal v_{prefix}_xt*v_{prefix}_gn",
-            f"variable {prefix}_mu equal {formula(xmu)}"]
+    return coefficient_variables(prefix, formula(kn), f"{gn}*({meff})", xt, formula(xmu))
 
 
 WALL_FIXES = ("wall/gran", "wall/gran/region")
@@ -148,11 +154,7 @@ def hooke_mapping(hooke, prefix="peer", friction=True):
     kn, gn, xt, xmu = (f"({h})" for h in hooke)
     if not friction:
         xt, xmu = "0", "0"
-    return [f"variable {prefix}_kn equal {kn}",
-            f"variable {prefix}_gn equal {gn}",
-            f"variable {prefix}_xt equal {xt}",
-            f"variable {prefix}_gs equal v_{prefix}_xt*v_{prefix}_gn",
-            f"variable {prefix}_mu equal {xmu}"]
+    return coefficient_variables(prefix, kn, gn, xt, xmu)
 
 
 def wall_fix(words, variant, meff_wall, friction, wall_hooke=None, dropped=None):
