@@ -98,6 +98,14 @@ function(add_lammps_gtest name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}" LABELS unit)
   needs_skip(${name} "${prefix_packages}")
 endfunction()
+# <prog>_np2: the Ranks.* tests of a GoogleTest program on 2 MPI ranks (they compare with one
+# process themselves)
+function(add_ranks_test prog)
+  add_test(NAME ${prog}_np2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2
+    $<TARGET_FILE:${prog}> --gtest_filter=Ranks.*)
+  gtest_env(${prog}_np2 env)
+  set_tests_properties(${prog}_np2 PROPERTIES ENVIRONMENT "${env}" LABELS unit)
+endfunction()
 
 # one program per area: a new test goes where its area is (doc/testing.md, "Where a test goes")
 add_lammps_gtest(test_two_body)
@@ -109,32 +117,20 @@ add_lammps_gtest(test_workflows)
 add_lammps_gtest(test_special_bonds NEEDS MOLECULE)
 add_lammps_gtest(test_bookkeeping)
 # the global vector on 2 ranks against one process
-add_test(NAME test_bookkeeping_np2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2
-  $<TARGET_FILE:test_bookkeeping> --gtest_filter=Ranks.*)
-gtest_env(test_bookkeeping_np2 env)
-set_tests_properties(test_bookkeeping_np2 PROPERTIES ENVIRONMENT "${env}" LABELS unit)
+add_ranks_test(test_bookkeeping)
 # the per-atom dissipated power (fix pair), and on 2 ranks against one process
 add_lammps_gtest(test_dissipation)
-add_test(NAME test_dissipation_np2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2
-  $<TARGET_FILE:test_dissipation> --gtest_filter=Ranks.*)
-gtest_env(test_dissipation_np2 env)
-set_tests_properties(test_dissipation_np2 PROPERTIES ENVIRONMENT "${env}" LABELS unit)
+add_ranks_test(test_dissipation)
 
 # fix wall/gran/cohesive: against fix wall/gran granular (skipped inside without GRANULAR), the
 # law by hand, bad input, restart; and on 2 ranks against one process
 add_lammps_gtest(test_wall)
-add_test(NAME test_wall_np2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2
-  $<TARGET_FILE:test_wall> --gtest_filter=Ranks.*)
-gtest_env(test_wall_np2 env)
-set_tests_properties(test_wall_np2 PROPERTIES ENVIRONMENT "${env}" LABELS unit)
+add_ranks_test(test_wall)
 # fix wall/gran/cohesive/region: against fix wall/gran/region granular (skipped inside without
 # GRANULAR), the attraction by hand (faces, edges, corners, moving and rotating regions), bad
 # input, restart; and on 2 ranks against one process
 add_lammps_gtest(test_wall_region)
-add_test(NAME test_wall_region_np2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2
-  $<TARGET_FILE:test_wall_region> --gtest_filter=Ranks.*)
-gtest_env(test_wall_region_np2 env)
-set_tests_properties(test_wall_region_np2 PROPERTIES ENVIRONMENT "${env}" LABELS unit)
+add_ranks_test(test_wall_region)
 
 # deck-level tests: tools/lmp runs a deck, run_deck.py checks what it printed
 #   add_deck_test(<name> [NEEDS <package>]... <run_deck.py arguments>)
