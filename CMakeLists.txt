@@ -174,17 +174,19 @@ add_library(grancohesiveplugin MODULE
   src/pair_gran_hooke_cohesive.cpp
   src/pair_gran_hooke_cohesive_findings.cpp
   src/fix_wall_gran_cohesive.cpp
-  src/fix_wall_gran_cohesive_region.cpp)
+  src/fix_wall_gran_cohesive_region.cpp
+  src/fix_nve_disc.cpp)
 target_link_libraries(grancohesiveplugin PRIVATE lammps_headers)
 target_compile_options(grancohesiveplugin PRIVATE -Wall -Wextra)
 set_target_properties(grancohesiveplugin PROPERTIES PREFIX "" SUFFIX ".so")
 if(GRANCOH_OMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
-  target_sources(grancohesiveplugin PRIVATE src/pair_gran_hooke_cohesive_omp.cpp)
+  target_sources(grancohesiveplugin PRIVATE src/pair_gran_hooke_cohesive_omp.cpp
+    src/fix_nve_disc_omp.cpp src/fix_enforce2d_omp.cpp)
   target_include_directories(grancohesiveplugin PRIVATE "${LAMMPS_SOURCE_DIR}/OPENMP")
   target_compile_definitions(grancohesiveplugin PRIVATE GRANCOH_OMP)
   target_link_libraries(grancohesiveplugin PRIVATE OpenMP::OpenMP_CXX)
-  message(STATUS "pair_style gran/hooke/cohesive/omp: on")
+  message(STATUS "pair_style gran/hooke/cohesive/omp, fix nve/disc/omp, fix enforce2d/omp: on")
 else()
   message(STATUS "pair_style gran/hooke/cohesive/omp: off (needs a LAMMPS build with PKG_OPENMP)")
 endif()

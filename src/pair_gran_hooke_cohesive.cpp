@@ -317,8 +317,8 @@ void PairGranHookeCohesive::check_integrators()
       error->all(FLERR,
                  "Pair gran/hooke/cohesive: fix {} nve/sphere/omp ignores its disc keyword "
                  "(LAMMPS's OPENMP version integrates discs with a sphere's inertia, "
-                 "0.4 m r^2): give it without the omp suffix, between 'suffix off' and "
-                 "'suffix on'",
+                 "0.4 m r^2): use fix nve/disc, this plugin's, whose /omp version keeps "
+                 "the disc inertia, or give nve/sphere without the omp suffix",
                  fix->id);
 }
 

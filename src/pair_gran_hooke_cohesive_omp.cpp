@@ -16,6 +16,7 @@
 #include "force.h"
 #include "memory.h"
 #include "neigh_list.h"
+#include "neighbor.h"
 #include "suffix.h"
 #include "timer.h"
 
@@ -46,6 +47,7 @@ PairGranHookeCohesiveOMP::PairGranHookeCohesiveOMP(LAMMPS *lmp) :
   respa_enable = 0;
   for (auto &k : thread_kernel) k = nullptr;
   nmax_thread_diss = 0;
+  rows_split_at = -1;
 }
 
 PairGranHookeCohesiveOMP::~PairGranHookeCohesiveOMP()
@@ -62,6 +64,38 @@ void PairGranHookeCohesiveOMP::bind_kernels()
   kernel_table<ThreadSink>(thread_kernel);
 }
 
+/* ----------------------------------------------------------------------
+   one contiguous block of rows per thread, of about equal numbers of
+   neighbours (the cost of a row), redone at each neighbor list build.
+   Contiguous, so that a thread's rows are the atoms that fix omp's
+   reduction and this plugin's threaded fixes (GranCohesive::AtomRange)
+   give to the same core: the force and position lines stay in its cache.
+   Balanced by neighbours, so that a system dense in one part (a pour, a
+   compression front) leaves no thread idle.  The split depends on the list
+   alone: a thread count gives the same sums run after run.
+------------------------------------------------------------------------- */
+
+void PairGranHookeCohesiveOMP::split_rows(int nthreads)
+{
+  const int inum = list->inum;
+  if (rows_split_at == neighbor->lastcall && (int) row_start.size() == nthreads + 1 &&
+      row_start[nthreads] == inum)
+    return;
+  rows_split_at = neighbor->lastcall;
+  row_start.assign(nthreads + 1, inum);
+  row_start[0] = 0;
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  double total = 0.0;
+  for (int ii = 0; ii < inum; ii++) total += numneigh[ilist[ii]] + ROW_COST;
+  double sum = 0.0;
+  int t = 1;
+  for (int ii = 0; ii < inum && t < nthreads; ii++) {
+    sum += numneigh[ilist[ii]] + ROW_COST;
+    while (t < nthreads && sum >= total * t / nthreads) row_start[t++] = ii + 1;
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 void PairGranHookeCohesiveOMP::compute(int eflag, int vflag)
@@ -71,10 +105,10 @@ void PairGranHookeCohesiveOMP::compute(int eflag, int vflag)
 
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;
-  const int inum = list->inum;
   const int index = kernel_index();
   while ((int) thread_batch.size() < nthreads) thread_batch.push_back(new PairBatch);
   thread_stats.assign((size_t) nthreads * NSTATS, 0.0);
+  split_rows(nthreads);
 
   // dissipation steps: thread 0 tallies into the style's array, the others into their own
   // (a pair's j may be in another thread's rows), added up after the loop
@@ -106,9 +140,6 @@ void PairGranHookeCohesiveOMP::compute(int eflag, int vflag)
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
 
-    // rows in chunks dealt out in turn, not one block per thread: the list is in spatial order,
-    // and a system dense in one part (a pour, a compression front) would leave a thread idle.
-    // Dealt statically, so a thread count gives the same sums run after run.
     auto *f = (GranCohesive::Vec3 *) thr->get_f()[0];
     auto *torque = friction_on ? (GranCohesive::Vec3 *) thr->get_torque()[0] : nullptr;
     PairBatch *batch = thread_batch[tid];
@@ -119,10 +150,8 @@ void PairGranHookeCohesiveOMP::compute(int eflag, int vflag)
       if (tid && nall) memset(&tdiss[0][0], 0, sizeof(double) * nall * NDISS);
     }
     ThreadSink sink{*this, thr};
-    for (int from = tid * CHUNK; from < inum; from += nthreads * CHUNK) {
-      const Rows rows{from, MIN(from + CHUNK, inum), f, torque, batch, stats, tdiss};
-      (this->*thread_kernel[index])(rows, sink);
-    }
+    const Rows rows{row_start[tid], row_start[tid + 1], f, torque, batch, stats, tdiss};
+    (this->*thread_kernel[index])(rows, sink);
 
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);

@@ -27,15 +27,18 @@ class PairGranHookeCohesiveOMP : public PairGranHookeCohesive, public ThrOMP {
   double memory_usage() override;
 
  protected:
-  struct ThreadSink;                   // tallies energy and virial into the thread's share
-  static constexpr int CHUNK = 128;    // rows a thread takes at a time
+  struct ThreadSink;    // tallies energy and virial into the thread's share
   Kernel<ThreadSink> thread_kernel[NKERNELS];
   std::vector<PairBatch *> thread_batch;    // one per thread, reused from step to step
   std::vector<double> thread_stats;         // NSTATS sums per thread
   std::vector<double **> thread_diss;       // per-atom dissipation of threads 1, 2, ...
   int nmax_thread_diss;
+  std::vector<int> row_start;                // thread t takes rows row_start[t] .. row_start[t+1]-1
+  bigint rows_split_at;                      // the neighbor list build they were split for
+  static constexpr double ROW_COST = 2.0;    // a row's own cost, in neighbours
 
   void bind_kernels() override;
+  void split_rows(int nthreads);
 };
 
 }    // namespace LAMMPS_NS

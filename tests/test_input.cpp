@@ -49,6 +49,25 @@ TEST(BadInput, PairStyleSettings)
             std::string::npos);
 }
 
+// fix nve/disc (the plugin's, for -sf omp to find nve/disc/omp) integrates discs: 3D is refused,
+// and the disc keyword it implies is refused rather than repeated silently
+TEST(BadInput, DiscIntegrator)
+{
+  {
+    Lammps L;
+    pair_setup(L);    // a 3d box
+    const std::string msg = L.error_of("fix 1 all nve/disc");
+    EXPECT_NE(msg.find("Fix nve/disc needs a 2d simulation"), std::string::npos) << msg;
+  }
+  {
+    Lammps L;
+    two_discs_2d(L);
+    const std::string msg = L.error_of("fix 3 all nve/disc disc");
+    EXPECT_NE(msg.find("Fix nve/disc: the disc keyword is implied"), std::string::npos) << msg;
+    EXPECT_EQ(L.error_of("fix 3 all nve/disc"), "");
+  }
+}
+
 TEST(Requirements, GhostVelocitiesForVelocityTerms)
 {
   {

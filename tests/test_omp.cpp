@@ -1,10 +1,12 @@
 // gran/hooke/cohesive/omp against the plain style: forces, torques, energy, virial and the
 // global vector with 1, 2 and 4 threads, 2D and 3D, newton on and off, on an energy step (the
 // scalar loop) and after plain steps (the packed lanes); 729 particles, so that every thread
-// takes several chunks of rows.  Needs LAMMPS's OPENMP package.
+// takes a block of many rows.  And the plugin's threaded fixes for 2D decks, nve/disc/omp and
+// enforce2d/omp, against fix nve/sphere disc and fix enforce2d.  Needs LAMMPS's OPENMP package.
 #include "reference_model.h"
 
 #include "comm.h"
+#include "fix.h"
 
 using namespace grancoh_test;
 
@@ -104,6 +106,59 @@ TEST_P(Threads, EqualThePlainStyle)
       }
     }
   }
+}
+
+// The discs after 20 steps, with the forces of the plain pair style: `plain` integrates with
+// fix nve/sphere disc and fix enforce2d, otherwise with fix nve/disc and fix enforce2d under
+// `suffix omp` and 2 threads.  Every disc starts with velocity in z and spin about x and y, which
+// enforce2d must remove.
+struct Discs {
+  std::vector<Vec> x, v, w;
+  std::string integrator, enforcer;
+};
+
+Discs run_discs(bool plain)
+{
+  Lammps L;
+  if (!plain) L.cmd("package omp 2");
+  const auto bodies = random_cluster(L, 2, 27, 5, true);
+  L.cmds({"pair_style gran/hooke/cohesive", ALL_TERMS.pair_coeff(), "set atom * vz 0.3",
+          "set atom * omega 0.2 -0.1 0.5"});
+  L.cmds(plain ? std::vector<std::string>{"fix 1 all nve/sphere disc", "fix 2 all enforce2d"}
+               : std::vector<std::string>{"suffix omp", "fix 1 all nve/disc", "fix 2 all enforce2d",
+                                          "suffix off"});
+  L.cmds({"timestep 1e-4", "run 20 post no"});
+  Discs d;
+  d.integrator = L.lmp->modify->get_fix_by_id("1")->style;
+  d.enforcer = L.lmp->modify->get_fix_by_id("2")->style;
+  for (int tag = 1; tag <= (int) bodies.size(); tag++) {
+    d.x.push_back(L.position(tag));
+    d.v.push_back(L.vec_of(L.lmp->atom->v, tag));
+    d.w.push_back(L.vec_of(L.lmp->atom->omega, tag));
+  }
+  return d;
+}
+
+TEST(DiscFixes, ThreadedIntegratorAndEnforce2dEqualLammpsOwn)
+{
+  const Discs plain = run_discs(true), omp = run_discs(false);
+  EXPECT_EQ(omp.integrator, "nve/disc/omp") << "-sf omp finds the threaded integrator";
+  EXPECT_EQ(omp.enforcer, "enforce2d/omp");
+  ASSERT_EQ(omp.x.size(), plain.x.size());
+  double moved = 0.0;
+  for (size_t k = 0; k < plain.x.size(); k++) {
+    for (int d = 0; d < 3; d++) {
+      // the same operations on the same numbers: equal to the last bit
+      EXPECT_EQ(omp.x[k][d], plain.x[k][d]) << "position of " << k + 1 << ", " << d;
+      EXPECT_EQ(omp.v[k][d], plain.v[k][d]) << "velocity of " << k + 1 << ", " << d;
+      EXPECT_EQ(omp.w[k][d], plain.w[k][d]) << "spin of " << k + 1 << ", " << d;
+    }
+    EXPECT_EQ(omp.v[k][2], 0.0) << "enforce2d/omp zeroes vz of " << k + 1;
+    EXPECT_EQ(omp.w[k][0], 0.0) << "and the spin about x of " << k + 1;
+    EXPECT_EQ(omp.w[k][1], 0.0) << "and about y of " << k + 1;
+    moved = std::max(moved, std::fabs(plain.w[k][2] - 0.5));
+  }
+  EXPECT_GT(moved, 1e-3) << "the torques must turn the discs: the disc inertia is tested";
 }
 
 INSTANTIATE_TEST_SUITE_P(DimensionsAndNewton, Threads,
