@@ -199,7 +199,7 @@ include(GNUInstallDirs)
 set(GRANCOH_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/lammps/plugins" CACHE STRING
   "where `cmake --install` puts the plugin, relative to the prefix")
 install(TARGETS grancohesiveplugin LIBRARY DESTINATION ${GRANCOH_PLUGIN_INSTALL_DIR})
-install(FILES doc/pair_gran_hooke_cohesive.rst doc/fix_wall_gran_cohesive.rst doc/fix_wall_gran_cohesive_region.rst README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES doc/pair_gran_hooke_cohesive.rst doc/fix_wall_gran_cohesive.rst doc/fix_wall_gran_cohesive_region.rst doc/fix_nve_disc.rst README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples USE_SOURCE_PERMISSIONS
   PATTERN __pycache__ EXCLUDE)
 # examples/python/shearcell.py and tools/stickslip.py import it from the package python/grancohesive

@@ -178,12 +178,15 @@ def parse(text, what):
     return out
 
 
-def run_lammps(scene, pair_text, steps, np, workdir, warm=20, args=()):
+def run_lammps(scene, pair_text, steps, np, workdir, warm=20, args=(), pin=None):
+    """one run of scene; pin: the CPU a serial run is held to (taskset)"""
     pairfile = os.path.join(workdir, "pair.in")
     with open(pairfile, "w") as fh:
         fh.write(pair_text)
     cmd = lammps_run.command(os.path.join(DECKS, scene.deck), scene_vars(scene, steps, warm, pairfile),
                              np, log="none", args=args)
+    if pin is not None:
+        cmd = ["taskset", "-c", str(pin)] + cmd
     rc, out = lammps_run.run(cmd, workdir, timeout=1800, env=lammps_run.environment(OMP_NUM_THREADS="1"))
     if rc != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed:\n" + out[-3000:])
@@ -239,32 +242,61 @@ def ratio(a, b, digits=2):
 
 THREAD_VARIANTS = [("plain, 1 rank", 1, 0), ("omp, 1 thread", 1, 1), ("omp, 2 threads", 1, 2),
                    ("plain, 2 ranks", 2, 0)]
+# the threads table: ours with every term (attraction on), LAMMPS's gran/hooke with the peers'
+# physics (it has no attraction); both run every variant but "omp, 1 thread"
+THREAD_STYLES = {"gran/hooke/cohesive":
+                     f"pair_style gran/hooke/cohesive\npair_coeff * * {TERMS[ALL_TERMS_AGAINST_GH]}\n",
+                 "gran/hooke": PEERS["gran/hooke"]}
+
+
+def thread_scenes(mode):
+    return [Scene("2D", "shear2d.in", "nt", 27 if mode == "tiny" else 149),
+            Scene("3D", "pack3d.in", "nc", 6 if mode == "tiny" else 20)]
+
+
+def spread(results, key):
+    """the lowest and highest of the repeats, ns per atom-step"""
+    vals = [r.get(key, math.nan) / (r["natoms"] * r["steps"]) * 1e9 for r in results]
+    return f"{fmt(min(vals))}-{fmt(max(vals))}" if all(timed(v) for v in vals) else TOO_SHORT
+
+
+def threads_runs(sc, steps, reps, workdir, log, variants):
+    """{(style, variant): [results]}: every style and variant in turn, reps times"""
+    res = collections.defaultdict(list)
+    for r in range(reps):
+        for style, text in THREAD_STYLES.items():
+            for name, np, threads in variants:
+                if threads == 1 and style != "gran/hooke/cohesive":
+                    continue
+                omp = ["-sf", "omp", "-pk", "omp", str(threads)] if threads else []
+                t = run_lammps(sc, text, steps, np, workdir, args=omp)
+                res[style, name].append(t)
+                log(f"  threads: {sc.label()} {style} {name} rep {r + 1}: pair "
+                    f"{ns(1e9 * t['pair_wall'] / (t['natoms'] * t['steps']))}, loop "
+                    f"{ns(1e9 * t['loop_wall'] / (t['natoms'] * t['steps']))} ns wall per atom-step")
+    return res
 
 
 def threads_table(mode, reps, workdir, log, variants=THREAD_VARIANTS):
-    """rows: each variant (name, ranks, threads) on the 22201-disc 2D cell and the 32000-sphere
-    3D packing; times per atom-step of the whole cell, wall clock"""
-    coh = PEERS["gran/hooke/cohesive"]
+    """rows: each style and variant (name, ranks, threads) on the 22201-disc 2D cell and the
+    32000-sphere 3D packing: wall time per atom-step of Pair and of the whole loop (median and
+    the spread of the repeats), and against the same style's plain run on 1 rank the Pair gain
+    (plain / variant) and the loop ratio (variant / plain)"""
     rows = []
-    for sc in [Scene("2D", "shear2d.in", "nt", 27 if mode == "tiny" else 149),
-               Scene("3D", "pack3d.in", "nc", 6 if mode == "tiny" else 20)]:
+    for sc in thread_scenes(mode):
         # ten times the other tables' steps: a 2-thread run of the quick 2D cell would last 50 ms
         steps = 20 if mode == "tiny" else 10 * steps_for(sc, mode)
-        res = collections.defaultdict(list)
-        for r in range(reps):
-            for name, np, threads in variants:
-                omp = ["-sf", "omp", "-pk", "omp", str(threads)] if threads else []
-                t = run_lammps(sc, coh, steps, np, workdir, args=omp)
-                res[name].append(t)
-                log(f"  threads: {sc.label()} {name} rep {r + 1}: pair "
-                    f"{ns(1e9 * t['pair_wall'] / (t['natoms'] * t['steps']))} ns wall per atom-step")
-        m = {name: {q: med(res[name], q) for q in ("pair_wall", "loop_wall")}
-             for name, _, _ in variants}
-        one = m["omp, 1 thread"]
-        for name, np, _ in variants:
-            rows.append([sc.key, sc.natoms, steps, name, ns(m[name]["pair_wall"]), ns(m[name]["loop_wall"]),
-                         ratio(one["pair_wall"], m[name]["pair_wall"]),
-                         ratio(one["loop_wall"], m[name]["loop_wall"])])
+        res = threads_runs(sc, steps, reps, workdir, log, variants)
+        for style in THREAD_STYLES:
+            one = {q: med(res[style, "plain, 1 rank"], q) for q in ("pair_wall", "loop_wall")}
+            for name, _, _ in variants:
+                if (style, name) not in res:
+                    continue
+                runs = res[style, name]
+                pair, loop = med(runs, "pair_wall"), med(runs, "loop_wall")
+                rows.append([sc.key, sc.natoms, steps, style, name, ns(pair), spread(runs, "pair_wall"),
+                             ns(loop), spread(runs, "loop_wall"), ratio(one["pair_wall"], pair),
+                             ratio(loop, one["loop_wall"])])
     return rows
 
 
@@ -617,18 +649,46 @@ def walls_tables(s):
     walls_table(s, wall_rows)
 
 
+def core_check(sc, steps, workdir, log):
+    """the plain 2D cell on each CPU alone (taskset): a core that the host slows down (a busy
+    neighbour on the machine under a VM) holds every other thread at each barrier, while a
+    1-thread run goes where the scheduler finds room.  Returns a line for the report, or None
+    without taskset."""
+    if not shutil.which("taskset"):
+        return None
+    text = THREAD_STYLES["gran/hooke/cohesive"]
+    loops = []
+    for cpu in range(os.cpu_count() or 1):
+        t = run_lammps(sc, text, steps, 1, workdir, args=(), pin=cpu)
+        loops.append(1e9 * t["loop_wall"] / (t["natoms"] * t["steps"]))
+        log(f"  core check: CPU {cpu}: loop {fmt(loops[-1])} ns wall per atom-step")
+    slowest = max(loops) / min(loops)
+    verdict = ("the CPUs were alike" if slowest < 1.1 else
+               "the CPUs were NOT alike: thread timings of this run are held by the slowest")
+    return (f"Core check before the threads table ({sc.label()}, {steps} steps, plain, 1 rank, pinned "
+            f"with taskset): loop ns per atom-step {', '.join(f'CPU {c}: {fmt(v)}' for c, v in enumerate(loops))}"
+            f"; slowest / fastest {slowest:.2f}: {verdict}.")
+
+
 def threads_table_section(s):
-    """5. OpenMP threads (gran/hooke/cohesive/omp) against MPI ranks, the physics of the peers."""
+    """5. OpenMP threads against MPI ranks: gran/hooke/cohesive/omp beside LAMMPS's gran/hooke/omp."""
     args, mode, reps, workdir, log, expected = s.args, s.mode, s.reps, s.workdir, s.log, s.expected
     variants = [v for v in THREAD_VARIANTS if v[1] == 1 or not args.no_mpi]
+    sc = thread_scenes(mode)[0]
+    check = core_check(sc, 20 if mode == "tiny" else 10 * steps_for(sc, mode), workdir, log)
     thread_rows = threads_table(mode, reps, workdir, log, variants)
     expected["threads"] += [r[0] + " " + str(r[1]) for r in thread_rows]
-    s.rep.table("threads", "gran/hooke/cohesive/omp: OpenMP threads against MPI ranks (wall clock)",
-                ["scene", "atoms", "steps", "variant", "pair wall ns", "run wall ns",
-                 "pair speedup over 1 thread", "run speedup over 1 thread"], thread_rows,
-                "ns per atom-step of the whole cell (wall time / (atoms x steps)); 'plain': "
-                "gran/hooke/cohesive, 'omp': gran/hooke/cohesive/omp (package omp N, "
-                "suffix omp); medians over the repeats, runs interleaved.")
+    s.rep.table("threads", "OpenMP threads against MPI ranks, gran/hooke/cohesive beside gran/hooke "
+                "(wall clock)",
+                ["scene", "atoms", "steps", "style", "variant", "pair wall ns", "pair spread",
+                 "run wall ns", "run spread", "pair gain over plain 1 rank",
+                 "run time / plain 1 rank"], thread_rows,
+                "ns per atom-step of the whole cell (wall time / (atoms x steps)), medians over the "
+                "repeats and the lowest-highest of them, runs interleaved; 'plain': the style without "
+                "a suffix, 'omp': its /omp version (-sf omp -pk omp N, which also takes fix "
+                "nve/disc/omp and enforce2d/omp in 2D, nve/sphere/omp in 3D).  gran/hooke/cohesive "
+                f"with every term ({TERMS[ALL_TERMS_AGAINST_GH]}), gran/hooke with the peers' "
+                "physics (range 0)." + (" " + check if check else ""))
 
 
 def main():
