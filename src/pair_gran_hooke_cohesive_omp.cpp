@@ -22,9 +22,20 @@
 
 #include "omp_compat.h"
 
+#include <algorithm>
 #include <cstring>
 
 using namespace LAMMPS_NS;
+
+namespace {
+// fix omp keeps the style that sums the threads' forces in protected members (its friend is
+// ThrOMP, not the styles derived from it)
+struct FixOMPReduction : public FixOMP {
+  static void *&last_style(FixOMP *fix) { return fix->*(&FixOMPReduction::last_omp_style); }
+  static void *last_hybrid(FixOMP *fix) { return fix->*(&FixOMPReduction::last_pair_hybrid); }
+  static void mark_reduced(FixOMP *fix) { (fix->*(&FixOMPReduction::did_reduce))(); }
+};
+}    // namespace
 
 // the thread's tallies of energy and virial, reduced by fix omp
 struct PairGranHookeCohesiveOMP::ThreadSink {
@@ -48,6 +59,7 @@ PairGranHookeCohesiveOMP::PairGranHookeCohesiveOMP(LAMMPS *lmp) :
   for (auto &k : thread_kernel) k = nullptr;
   nmax_thread_diss = 0;
   rows_split_at = -1;
+  phased = false;
 }
 
 PairGranHookeCohesiveOMP::~PairGranHookeCohesiveOMP()
@@ -65,35 +77,65 @@ void PairGranHookeCohesiveOMP::bind_kernels()
 }
 
 /* ----------------------------------------------------------------------
-   one contiguous block of rows per thread, of about equal numbers of
-   neighbours (the cost of a row), redone at each neighbor list build.
-   Contiguous, so that a thread's rows are the atoms that fix omp's
-   reduction and this plugin's threaded fixes (GranCohesive::AtomRange)
-   give to the same core: the force and position lines stay in its cache.
-   Balanced by neighbours, so that a system dense in one part (a pour, a
-   compression front) leaves no thread idle.  The split depends on the list
-   alone: a thread count gives the same sums run after run.
+   the rows in 2 nthreads contiguous blocks of about equal numbers of
+   neighbours (the cost of a row), redone at each neighbor list build;
+   thread t takes blocks 2t and 2t+1, so its rows are one contiguous range:
+   the atoms that fix omp's reduction and this plugin's threaded fixes
+   (GranCohesive::AtomRange) give to the same core, so that the force and
+   position lines stay in its cache.  Balanced by neighbours, so that a
+   system dense in one part (a pour, a compression front) leaves no thread
+   idle.  The list is in spatial order: where no atom is touched by the
+   rows of two even blocks, nor of two odd ones (blocks_apart), the threads
+   run the even blocks, then the odd ones, all adding into atom->f and
+   atom->torque directly (phased).  The split depends on the list alone: a
+   thread count gives the same sums run after run.
 ------------------------------------------------------------------------- */
 
 void PairGranHookeCohesiveOMP::split_rows(int nthreads)
 {
   const int inum = list->inum;
-  if (rows_split_at == neighbor->lastcall && (int) row_start.size() == nthreads + 1 &&
-      row_start[nthreads] == inum)
+  const int nblocks = 2 * nthreads;
+  if (rows_split_at == neighbor->lastcall && (int) block_start.size() == nblocks + 1 &&
+      block_start[nblocks] == inum)
     return;
   rows_split_at = neighbor->lastcall;
-  row_start.assign(nthreads + 1, inum);
-  row_start[0] = 0;
+  block_start.assign(nblocks + 1, inum);
+  block_start[0] = 0;
   const int *const ilist = list->ilist;
   const int *const numneigh = list->numneigh;
   double total = 0.0;
   for (int ii = 0; ii < inum; ii++) total += numneigh[ilist[ii]] + ROW_COST;
   double sum = 0.0;
-  int t = 1;
-  for (int ii = 0; ii < inum && t < nthreads; ii++) {
+  int b = 1;
+  for (int ii = 0; ii < inum && b < nblocks; ii++) {
     sum += numneigh[ilist[ii]] + ROW_COST;
-    while (t < nthreads && sum >= total * t / nthreads) row_start[t++] = ii + 1;
+    while (b < nblocks && sum >= total * b / nblocks) block_start[b++] = ii + 1;
   }
+  phased = nthreads > 1 && blocks_apart(nblocks) ? 1 : 0;
+}
+
+// whether no atom is touched by the rows of two even blocks, or of two odd ones
+bool PairGranHookeCohesiveOMP::blocks_apart(int nblocks)
+{
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **const firstneigh = list->firstneigh;
+  touched_by.resize(atom->nlocal + atom->nghost);
+  for (int parity = 0; parity < 2; parity++) {
+    std::fill(touched_by.begin(), touched_by.end(), -1);
+    for (int b = parity; b < nblocks; b += 2)
+      for (int ii = block_start[b]; ii < block_start[b + 1]; ii++) {
+        const int i = ilist[ii];
+        if (touched_by[i] >= 0 && touched_by[i] != b) return false;
+        touched_by[i] = b;
+        for (int jj = 0; jj < numneigh[i]; jj++) {
+          const int j = firstneigh[i][jj] & NEIGHMASK;
+          if (touched_by[j] >= 0 && touched_by[j] != b) return false;
+          touched_by[j] = b;
+        }
+      }
+  }
+  return true;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -109,6 +151,13 @@ void PairGranHookeCohesiveOMP::compute(int eflag, int vflag)
   while ((int) thread_batch.size() < nthreads) thread_batch.push_back(new PairBatch);
   thread_stats.assign((size_t) nthreads * NSTATS, 0.0);
   split_rows(nthreads);
+
+  // phased, and the last /omp style: the other threads' force and torque arrays hold fix omp's
+  // zeros, and their sum into atom->f is left out
+  void *const self = static_cast<Pair *>(this);
+  const bool sum_left_out = phased && FixOMPReduction::last_style(fix) == self &&
+      FixOMPReduction::last_hybrid(fix) == nullptr;
+  if (sum_left_out) FixOMPReduction::last_style(fix) = nullptr;
 
   // dissipation steps: thread 0 tallies into the style's array, the others into their own
   // (a pair's j may be in another thread's rows), added up after the loop
@@ -140,8 +189,11 @@ void PairGranHookeCohesiveOMP::compute(int eflag, int vflag)
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
 
-    auto *f = (GranCohesive::Vec3 *) thr->get_f()[0];
-    auto *torque = friction_on ? (GranCohesive::Vec3 *) thr->get_torque()[0] : nullptr;
+    // phased: every thread adds into atom->f and atom->torque (fix omp's arrays of thread 0)
+    auto *f = (GranCohesive::Vec3 *) (phased ? atom->f : thr->get_f())[0];
+    auto *torque = friction_on
+        ? (GranCohesive::Vec3 *) (phased ? atom->torque : thr->get_torque())[0]
+        : nullptr;
     PairBatch *batch = thread_batch[tid];
     double *stats = &thread_stats[(size_t) tid * NSTATS];
     double **tdiss = nullptr;
@@ -150,11 +202,23 @@ void PairGranHookeCohesiveOMP::compute(int eflag, int vflag)
       if (tid && nall) memset(&tdiss[0][0], 0, sizeof(double) * nall * NDISS);
     }
     ThreadSink sink{*this, thr};
-    const Rows rows{row_start[tid], row_start[tid + 1], f, torque, batch, stats, tdiss};
-    (this->*thread_kernel[index])(rows, sink);
+    for (int parity = 0; parity < 2; parity++) {
+      const int b = 2 * tid + parity;
+      const Rows rows{block_start[b], block_start[b + 1], f, torque, batch, stats, tdiss};
+      (this->*thread_kernel[index])(rows, sink);
+#if defined(_OPENMP)
+      if (phased && parity == 0) {
+#pragma omp barrier
+      }
+#endif
+    }
 
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);
+  }
+  if (sum_left_out) {
+    FixOMPReduction::last_style(fix) = self;
+    FixOMPReduction::mark_reduced(fix);
   }
 
   if (diss) {
@@ -176,6 +240,20 @@ void PairGranHookeCohesiveOMP::compute(int eflag, int vflag)
       pvector[k] = k == MAXOVERLAP ? MAX(pvector[k], s[k]) : pvector[k] + s[k];
   }
   check_point();
+}
+
+/* ----------------------------------------------------------------------
+   "omp_phased": whether the last compute ran its blocks in two phases into
+   atom->f (1) or into the threads' own arrays (0)
+------------------------------------------------------------------------- */
+
+void *PairGranHookeCohesiveOMP::extract(const char *str, int &dim)
+{
+  if (strcmp(str, "omp_phased") == 0) {
+    dim = 0;
+    return (void *) &phased;
+  }
+  return PairGranHookeCohesive::extract(str, dim);
 }
 
 /* ---------------------------------------------------------------------- */

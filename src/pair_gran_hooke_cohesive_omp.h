@@ -25,6 +25,7 @@ class PairGranHookeCohesiveOMP : public PairGranHookeCohesive, public ThrOMP {
 
   void compute(int, int) override;
   double memory_usage() override;
+  void *extract(const char *, int &) override;
 
  protected:
   struct ThreadSink;    // tallies energy and virial into the thread's share
@@ -33,12 +34,15 @@ class PairGranHookeCohesiveOMP : public PairGranHookeCohesive, public ThrOMP {
   std::vector<double> thread_stats;         // NSTATS sums per thread
   std::vector<double **> thread_diss;       // per-atom dissipation of threads 1, 2, ...
   int nmax_thread_diss;
-  std::vector<int> row_start;                // thread t takes rows row_start[t] .. row_start[t+1]-1
-  bigint rows_split_at;                      // the neighbor list build they were split for
+  std::vector<int> block_start;    // block b: rows block_start[b] .. block_start[b+1]-1
+  int phased;                      // even blocks, then odd ones, into atom->f (split_rows)
+  std::vector<int> touched_by;     // blocks_apart(): the block that touched an atom
+  bigint rows_split_at;            // the neighbor list build they were split for
   static constexpr double ROW_COST = 2.0;    // a row's own cost, in neighbours
 
   void bind_kernels() override;
   void split_rows(int nthreads);
+  bool blocks_apart(int nblocks);
 };
 
 }    // namespace LAMMPS_NS

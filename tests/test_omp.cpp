@@ -18,15 +18,16 @@ struct Snapshot {
   std::vector<Vec> f, t, x;
   double pe, press;
   std::vector<double> stats;
+  int phased = -1;    // the /omp style's blocks ran in two phases into atom->f (1) or not (0)
 };
 
 // the cluster after a step with energy (run 0), or after steps without (run 3); threads 0:
 // the plain style
-Snapshot snapshot(int dim, const std::string &newton, int threads, bool plain_steps)
+Snapshot snapshot(int dim, const std::string &newton, int threads, bool plain_steps, int n = 0)
 {
   Lammps L;
   if (threads > 0) L.cmds({"package omp " + std::to_string(threads), "suffix omp"});
-  const auto bodies = random_cluster(L, dim, dim == 2 ? 27 : 9, 11, true, newton, 2);
+  const auto bodies = random_cluster(L, dim, n ? n : (dim == 2 ? 27 : 9), 11, true, newton, 2);
   L.cmds({"pair_style gran/hooke/cohesive", ALL_TERMS.pair_coeff(),
           "pair_coeff 1 2 kn 4e3 gamman 15 range 0.04 gammas 25 mu 0.4",
           "compute pp all pair gran/hooke/cohesive", "fix 1 all nve/sphere",
@@ -39,6 +40,10 @@ Snapshot snapshot(int dim, const std::string &newton, int threads, bool plain_st
   EXPECT_EQ(std::string(L.lmp->force->pair_style),
             threads > 0 ? "gran/hooke/cohesive/omp" : "gran/hooke/cohesive");
   Snapshot s{{}, {}, {}, 0.0, 0.0, {}};
+  if (threads > 0) {
+    int kind = -1;
+    s.phased = *(int *) L.lmp->force->pair->extract("omp_phased", kind);
+  }
   for (int tag = 1; tag <= (int) bodies.size(); tag++) {
     s.f.push_back(L.force(tag));
     s.t.push_back(L.torque(tag));
@@ -83,6 +88,10 @@ TEST_P(Threads, EqualThePlainStyle)
           std::to_string(threads) + " threads" + (plain_steps ? ", plain steps" : ", energy step");
       const Snapshot omp = snapshot(c.dim, c.newton, threads, plain_steps);
       ASSERT_EQ(omp.f.size(), plain.f.size());
+      // 729 particles: the blocks of 2 threads are apart, so the threads add into atom->f
+      if (threads == 2) {
+        EXPECT_EQ(omp.phased, 1) << what;
+      }
       for (size_t k = 0; k < plain.f.size(); k++) {
         expect_close(omp.f[k], plain.f[k], fscale, what + ": force on " + std::to_string(k + 1));
         expect_close(omp.t[k], plain.t[k], tscale, what + ": torque on " + std::to_string(k + 1));
@@ -104,6 +113,29 @@ TEST_P(Threads, EqualThePlainStyle)
               << what << ": global vector " << k + 1;
         EXPECT_GT(plain.stats[1], 0.0) << "pairs in the attraction zone";
       }
+    }
+  }
+}
+
+// Blocks too thin to be apart (8 blocks of 16 discs: a pair's atoms can be in blocks 0 and 2):
+// each thread computes into its own arrays, which fix omp adds up, and the results are the
+// plain style's all the same
+TEST(ThreadBlocks, ThatTouchComputeIntoTheThreadsArrays)
+{
+  for (bool plain_steps : {false, true}) {
+    const Snapshot plain = snapshot(2, "on", 0, plain_steps, 11);
+    const Snapshot omp = snapshot(2, "on", 4, plain_steps, 11);
+    EXPECT_EQ(omp.phased, 0);
+    ASSERT_EQ(omp.f.size(), plain.f.size());
+    double fscale = 0.0;
+    for (const auto &f : plain.f) fscale = std::max(fscale, norm(f));
+    ASSERT_GT(fscale, 10.0) << "the cluster must be in contact";
+    for (size_t k = 0; k < plain.f.size(); k++) {
+      expect_close(omp.f[k], plain.f[k], fscale, "force on " + std::to_string(k + 1));
+      expect_close(omp.x[k], plain.x[k], 1.0, "position of " + std::to_string(k + 1));
+    }
+    if (!plain_steps) {
+      EXPECT_NEAR(omp.press, plain.press, 1e-12 * std::fabs(plain.press));
     }
   }
 }
