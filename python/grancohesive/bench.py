@@ -132,6 +132,8 @@ def terms_pair(name):
 
 
 class Scene:
+    every = 1    # neigh_modify every N (tools/bench --neigh-every)
+
     def __init__(self, key, deck, var, size):
         self.key, self.deck, self.var, self.size = key, deck, var, size
 
@@ -195,7 +197,8 @@ def run_lammps(scene, pair_text, steps, np, workdir, warm=20, args=(), pin=None)
 
 def scene_vars(scene, steps, warm, pairfile):
     """the deck variables of a run of scene"""
-    return [(scene.var, scene.size), ("steps", steps), ("warm", warm), ("pairfile", pairfile)]
+    extra = [("every", scene.every)] if scene.deck in ("shear2d.in", "pack3d.in") else []
+    return [(scene.var, scene.size), ("steps", steps), ("warm", warm), ("pairfile", pairfile)] + extra
 
 
 def interleaved(scene, variants, steps, np, reps, workdir, log):
@@ -447,6 +450,10 @@ def parser():
                                                   os.path.join(TOP, "build"), "bench"))
     ap.add_argument("--no-callgrind", action="store_true")
     ap.add_argument("--no-mpi", action="store_true")
+    ap.add_argument("--neigh-every", type=int, default=1, metavar="N",
+                    help="neigh_modify every N check yes in the 2D cell and the 3D packing (default 1, "
+                         "LAMMPS's default): with threads the check of every step is a serial pass "
+                         "over all positions")
     ap.add_argument("--callgrind-only", action="store_true",
                     help="skip the timed runs: only the callgrind table (quick-mode scenes)")
     ap.add_argument("--threads-only", action="store_true",
@@ -693,6 +700,9 @@ def threads_table_section(s):
 
 def main():
     args = parser().parse_args()
+    if args.neigh_every < 1:
+        sys.exit(f"tools/bench: --neigh-every {args.neigh_every}: must be >= 1 (steps)")
+    Scene.every = args.neigh_every
     mode = args.mode or "full"
     reps = args.reps or {"full": 5, "quick": 3, "tiny": 1}[mode]
     os.makedirs(args.out, exist_ok=True)
@@ -714,7 +724,8 @@ def main():
         others=args.callgrind_only or args.threads_only or args.walls_only,
         expected=collections.defaultdict(list))    # table: a scene label per row it must hold
     pre = [f"## Benchmark results ({mode} mode, {reps} repeats)\n",
-           f"Machine: {machine()}.  Command: `tools/bench{'' if mode == 'full' else ' --' + mode}`.\n",
+           f"Machine: {machine()}.  Command: `tools/bench{'' if mode == 'full' else ' --' + mode}"
+           f"{'' if args.neigh_every == 1 else ' --neigh-every ' + str(args.neigh_every)}`.\n",
            "ns per atom-step = time / (atoms x steps); CPU = wall x %CPU of LAMMPS's `timer full`; "
            "medians over the repeats; ratios are gran/hooke/cohesive over the peer; "
            f"'{TOO_SHORT}': a section too brief for the timer, ratios with it '-'.\n"]
