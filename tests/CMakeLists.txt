@@ -227,6 +227,11 @@ if(GRANCOH_OMP)
     add_deck_test(deck_omp_${cell}_mpi NEEDS OPENMP ${decks}/${cell}_mpi.in --np 2 --var threads 2
       --same-as-np 1 --rtol 1e-8 --expect "gran/hooke/cohesive/omp")
   endforeach()
+  # discs poured into an empty 2D box onto our wall, on 2 threads (pair, nve/disc/omp,
+  # enforce2d/omp, the atoms arriving under way): the run without threads, to round-off
+  add_deck_test(deck_omp_pour2d_threads NEEDS OPENMP ${decks}/pour2d_threads2.in
+    --var deckdir ${decks} --compare-deck ${decks}/pour2d_threads.in --rtol 1e-9
+    --expect "pour2d_threads: styles 1 2")
   # LAMMPS's fix nve/sphere/omp integrates discs as spheres whatever 'disc' says: refused by name
   add_deck_test(deck_omp_disc_integrator_refused NEEDS OPENMP ${decks}/two_discs.in --var omp 1
     --expect-error "fix 1 nve/sphere/omp ignores its disc keyword")
