@@ -12,9 +12,6 @@
 #include "comm.h"
 
 #include "omp_compat.h"
-#if defined(_OPENMP)
-#include <omp.h>
-#endif
 
 using namespace LAMMPS_NS;
 
@@ -43,11 +40,7 @@ void FixEnforce2DOMP::post_force(int /*vflag*/)
 #pragma omp parallel LMP_DEFAULT_NONE
 #endif
   {
-#if defined(_OPENMP)
-    const int tid = omp_get_thread_num();
-#else
-    const int tid = 0;
-#endif
+    const int tid = GranCohesive::thread_id();
     const GranCohesive::AtomRange range(nlocal, nall, nthreads, tid);
     for (int i = range.from; i < range.to; i++) {
       if (!(mask[i] & groupbit)) continue;

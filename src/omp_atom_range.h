@@ -1,6 +1,7 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   gran/hooke/cohesive plugin for LAMMPS: the local atoms a thread updates
-   in this plugin's threaded fixes (fix nve/disc/omp, fix enforce2d/omp).
+   gran/hooke/cohesive plugin for LAMMPS: the thread a piece of code runs
+   on, and the local atoms a thread updates in this plugin's threaded fixes
+   (fix nve/disc/omp, fix enforce2d/omp).
 
    This software is distributed under the GNU General Public License,
    version 2 (see LICENSE).
@@ -10,9 +11,22 @@
 #define LMP_GRANCOH_OMP_ATOM_RANGE_H
 
 #include <algorithm>
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
 
 namespace LAMMPS_NS {
 namespace GranCohesive {
+
+  // the OpenMP thread number (0 without OpenMP)
+  inline int thread_id()
+  {
+#if defined(_OPENMP)
+    return omp_get_thread_num();
+#else
+    return 0;
+#endif
+  }
 
   // Thread tid of nthreads takes the atoms from .. to-1 of 0 .. nlocal-1: the atoms whose forces
   // and torques fix omp's reduction (data_reduce_thr, equal ranges of the nall owned and ghost

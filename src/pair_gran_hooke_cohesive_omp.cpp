@@ -8,6 +8,7 @@
 ------------------------------------------------------------------------- */
 
 #include "pair_gran_hooke_cohesive_omp.h"
+#include "omp_atom_range.h"
 #include "pair_gran_hooke_cohesive_kernel.h"
 
 #include "atom.h"
@@ -180,11 +181,7 @@ void PairGranHookeCohesiveOMP::compute(int eflag, int vflag)
 #pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag)
 #endif
   {
-#if defined(_OPENMP)
-    const int tid = omp_get_thread_num();
-#else
-    const int tid = 0;
-#endif
+    const int tid = GranCohesive::thread_id();
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
