@@ -60,7 +60,7 @@ PairGranHookeCohesiveOMP::PairGranHookeCohesiveOMP(LAMMPS *lmp) :
   for (auto &k : thread_kernel) k = nullptr;
   nmax_thread_diss = 0;
   rows_split_at = -1;
-  phased = false;
+  phased = 0;
 }
 
 PairGranHookeCohesiveOMP::~PairGranHookeCohesiveOMP()
@@ -260,5 +260,6 @@ double PairGranHookeCohesiveOMP::memory_usage()
   double bytes = memory_usage_thr() + PairGranHookeCohesive::memory_usage();
   for (const auto *b : thread_batch) bytes += b->bytes();
   bytes += (double) thread_diss.size() * nmax_thread_diss * NDISS * sizeof(double);
+  bytes += (double) (block_start.capacity() + touched_by.capacity()) * sizeof(int);
   return bytes;
 }
