@@ -64,6 +64,33 @@ void expect_close(const Vec &a, const Vec &b, double scale, const std::string &w
   for (int d = 0; d < 3; d++) EXPECT_NEAR(a[d], b[d], 1e-12 * scale) << what << " " << d;
 }
 
+// the largest force and torque of a snapshot: the scales of the round-off
+struct Scales {
+  double f = 0.0, t = 0.0;
+};
+
+Scales scales_of(const Snapshot &s)
+{
+  Scales sc;
+  for (size_t k = 0; k < s.f.size(); k++) {
+    sc.f = std::max(sc.f, norm(s.f[k]));
+    sc.t = std::max(sc.t, norm(s.t[k]));
+  }
+  return sc;
+}
+
+// forces, torques and positions of the threaded run equal the plain one's to round-off
+void expect_motion_close(const Snapshot &omp, const Snapshot &plain, const Scales &sc,
+                         const std::string &what)
+{
+  ASSERT_EQ(omp.f.size(), plain.f.size()) << what;
+  for (size_t k = 0; k < plain.f.size(); k++) {
+    expect_close(omp.f[k], plain.f[k], sc.f, what + ": force on " + std::to_string(k + 1));
+    expect_close(omp.t[k], plain.t[k], sc.t, what + ": torque on " + std::to_string(k + 1));
+    expect_close(omp.x[k], plain.x[k], 1.0, what + ": position of " + std::to_string(k + 1));
+  }
+}
+
 struct Case {
   int dim;
   std::string newton;
@@ -76,27 +103,18 @@ TEST_P(Threads, EqualThePlainStyle)
   const Case c = GetParam();
   for (bool plain_steps : {false, true}) {
     const Snapshot plain = snapshot(c.dim, c.newton, 0, plain_steps);
-    double fscale = 0.0, tscale = 0.0;
-    for (size_t k = 0; k < plain.f.size(); k++) {
-      fscale = std::max(fscale, norm(plain.f[k]));
-      tscale = std::max(tscale, norm(plain.t[k]));
-    }
-    ASSERT_GT(fscale, 10.0) << "the cluster must be in contact";
-    ASSERT_GT(tscale, 1.0) << "and in friction";
+    const Scales sc = scales_of(plain);
+    ASSERT_GT(sc.f, 10.0) << "the cluster must be in contact";
+    ASSERT_GT(sc.t, 1.0) << "and in friction";
     for (int threads : {1, 2, 4}) {
       const std::string what = std::to_string(c.dim) + "D newton " + c.newton + ", " +
           std::to_string(threads) + " threads" + (plain_steps ? ", plain steps" : ", energy step");
       const Snapshot omp = snapshot(c.dim, c.newton, threads, plain_steps);
-      ASSERT_EQ(omp.f.size(), plain.f.size());
       // 729 particles: the blocks of 2 threads are apart, so the threads add into atom->f
       if (threads == 2) {
         EXPECT_EQ(omp.phased, 1) << what;
       }
-      for (size_t k = 0; k < plain.f.size(); k++) {
-        expect_close(omp.f[k], plain.f[k], fscale, what + ": force on " + std::to_string(k + 1));
-        expect_close(omp.t[k], plain.t[k], tscale, what + ": torque on " + std::to_string(k + 1));
-        expect_close(omp.x[k], plain.x[k], 1.0, what + ": position of " + std::to_string(k + 1));
-      }
+      expect_motion_close(omp, plain, sc, what);
       if (threads == 2) {    // the rows are dealt statically: a second run is bit for bit equal
         const Snapshot again = snapshot(c.dim, c.newton, threads, plain_steps);
         for (size_t k = 0; k < omp.f.size(); k++)
@@ -126,14 +144,9 @@ TEST(ThreadBlocks, ThatTouchComputeIntoTheThreadsArrays)
     const Snapshot plain = snapshot(2, "on", 0, plain_steps, 11);
     const Snapshot omp = snapshot(2, "on", 4, plain_steps, 11);
     EXPECT_EQ(omp.phased, 0);
-    ASSERT_EQ(omp.f.size(), plain.f.size());
-    double fscale = 0.0;
-    for (const auto &f : plain.f) fscale = std::max(fscale, norm(f));
-    ASSERT_GT(fscale, 10.0) << "the cluster must be in contact";
-    for (size_t k = 0; k < plain.f.size(); k++) {
-      expect_close(omp.f[k], plain.f[k], fscale, "force on " + std::to_string(k + 1));
-      expect_close(omp.x[k], plain.x[k], 1.0, "position of " + std::to_string(k + 1));
-    }
+    const Scales sc = scales_of(plain);
+    ASSERT_GT(sc.f, 10.0) << "the cluster must be in contact";
+    expect_motion_close(omp, plain, sc, plain_steps ? "plain steps" : "energy step");
     if (!plain_steps) {
       EXPECT_NEAR(omp.press, plain.press, 1e-12 * std::fabs(plain.press));
     }

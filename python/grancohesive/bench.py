@@ -197,8 +197,8 @@ def run_lammps(scene, pair_text, steps, np, workdir, warm=20, args=(), pin=None)
 
 def scene_vars(scene, steps, warm, pairfile):
     """the deck variables of a run of scene"""
-    extra = [("every", scene.every)] if scene.deck in ("shear2d.in", "pack3d.in") else []
-    return [(scene.var, scene.size), ("steps", steps), ("warm", warm), ("pairfile", pairfile)] + extra
+    return [(scene.var, scene.size), ("steps", steps), ("warm", warm), ("pairfile", pairfile),
+            ("every", scene.every)]
 
 
 def interleaved(scene, variants, steps, np, reps, workdir, log):
@@ -210,14 +210,18 @@ def interleaved(scene, variants, steps, np, reps, workdir, log):
             out[name].append(r)
             sec = "modify" if scene.key == "walls" else "pair"
             log(f"  {scene.label():>10} np {np} {name:28s} rep {rep + 1}: {sec} "
-                f"{1e9 * r.get(sec + '_cpu', math.nan) / (r['natoms'] * r['steps']):8.1f} ns CPU, "
-                f"{1e9 * r.get(sec + '_wall', math.nan) / (r['natoms'] * r['steps']):8.1f} ns wall per atom-step")
+                f"{per_atom_step(r, sec + '_cpu'):8.1f} ns CPU, "
+                f"{per_atom_step(r, sec + '_wall'):8.1f} ns wall per atom-step")
     return out
 
 
+def per_atom_step(r, key):
+    """a time of run r (LAMMPS's seconds) in ns per atom-step"""
+    return 1e9 * r.get(key, math.nan) / (r["natoms"] * r["steps"])
+
+
 def med(results, key):
-    vals = [r.get(key, math.nan) / (r["natoms"] * r["steps"]) * 1e9 for r in results]
-    return statistics.median(vals)
+    return statistics.median(per_atom_step(r, key) for r in results)
 
 
 def fmt(x, digits=1):
@@ -247,9 +251,7 @@ THREAD_VARIANTS = [("plain, 1 rank", 1, 0), ("omp, 1 thread", 1, 1), ("omp, 2 th
                    ("plain, 2 ranks", 2, 0)]
 # the threads table: ours with every term (attraction on), LAMMPS's gran/hooke with the peers'
 # physics (it has no attraction); both run every variant but "omp, 1 thread"
-THREAD_STYLES = {"gran/hooke/cohesive":
-                     f"pair_style gran/hooke/cohesive\npair_coeff * * {TERMS[ALL_TERMS_AGAINST_GH]}\n",
-                 "gran/hooke": PEERS["gran/hooke"]}
+THREAD_STYLES = {"gran/hooke/cohesive": terms_pair(ALL_TERMS_AGAINST_GH), "gran/hooke": PEERS["gran/hooke"]}
 
 
 def thread_scenes(mode):
@@ -259,7 +261,7 @@ def thread_scenes(mode):
 
 def spread(results, key):
     """the lowest and highest of the repeats, ns per atom-step"""
-    vals = [r.get(key, math.nan) / (r["natoms"] * r["steps"]) * 1e9 for r in results]
+    vals = [per_atom_step(r, key) for r in results]
     return f"{fmt(min(vals))}-{fmt(max(vals))}" if all(timed(v) for v in vals) else TOO_SHORT
 
 
@@ -275,8 +277,8 @@ def threads_runs(sc, steps, reps, workdir, log, variants):
                 t = run_lammps(sc, text, steps, np, workdir, args=omp)
                 res[style, name].append(t)
                 log(f"  threads: {sc.label()} {style} {name} rep {r + 1}: pair "
-                    f"{ns(1e9 * t['pair_wall'] / (t['natoms'] * t['steps']))}, loop "
-                    f"{ns(1e9 * t['loop_wall'] / (t['natoms'] * t['steps']))} ns wall per atom-step")
+                    f"{ns(per_atom_step(t, 'pair_wall'))}, loop {ns(per_atom_step(t, 'loop_wall'))} "
+                    "ns wall per atom-step")
     return res
 
 
@@ -451,7 +453,7 @@ def parser():
     ap.add_argument("--no-callgrind", action="store_true")
     ap.add_argument("--no-mpi", action="store_true")
     ap.add_argument("--neigh-every", type=int, default=1, metavar="N",
-                    help="neigh_modify every N check yes in the 2D cell and the 3D packing (default 1, "
+                    help="neigh_modify every N check yes in the bench decks (default 1, "
                          "LAMMPS's default): with threads the check of every step is a serial pass "
                          "over all positions")
     ap.add_argument("--callgrind-only", action="store_true",
@@ -667,7 +669,7 @@ def core_check(sc, steps, workdir, log):
     loops = []
     for cpu in range(os.cpu_count() or 1):
         t = run_lammps(sc, text, steps, 1, workdir, args=(), pin=cpu)
-        loops.append(1e9 * t["loop_wall"] / (t["natoms"] * t["steps"]))
+        loops.append(per_atom_step(t, "loop_wall"))
         log(f"  core check: CPU {cpu}: loop {fmt(loops[-1])} ns wall per atom-step")
     slowest = max(loops) / min(loops)
     verdict = ("the CPUs were alike" if slowest < 1.1 else
