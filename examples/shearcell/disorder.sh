@@ -11,7 +11,9 @@
 # law (figure 6) of jitter 0.1, poly 0.1 and poured at 729 discs, v_fr = 5, p = 1e3 .. 3e5;
 # wallfreeze: jitter 0.1, poly 0.1 and poured with wallfreeze 2.5 (the settled bottom row frozen
 # into the wall) at 729 and 2209 discs, v_fr = 5; wallfreeze71: the same at 5041; xl5: 10201
-# discs (NT 101) at v_fr = 5, each run on 2 MPI ranks; default small medium.
+# discs (NT 101) at v_fr = 5, each run on 2 MPI ranks; xl05: the same at v_fr = 0.5; default
+# small medium.  KINDS="poured lattice" (a subset of lattice jitter poly poured, the default) runs
+# only those kinds of cell; NP=N sets the MPI ranks per run of xl5 and xl05 (default 2).
 # The deck is copied to OUTDIR/in.shearcell on the first call and that copy is run by every
 # later call, so that edits of the deck in the checkout do not mix into one ensemble.
 # Every run first settles under the load (settle), then shears.  A deck with restke (the pour and
@@ -23,6 +25,7 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
 out=${1:-/tmp/grancoh-disorder}; shift || true
 parts=${*:-small medium}
 seeds=${SEEDS:-1,2,3}
+kinds=" ${KINDS:-lattice jitter poly poured} "
 sweep=$top/tools/sweep
 mkdir -p "$out"
 if [ ! -f "$out/in.shearcell" ]; then
@@ -44,10 +47,16 @@ common=(--set p 1e4 --set settle "$settle" ${pour[@]+"${pour[@]}"})
 ensemble() {  # NT vfr steps outevery [MPI ranks per run]
   local nt=$1 vfr=$2 steps=$3 every=$4 d=$out/NT$1_vfr$2
   local fixed=("${common[@]}" --set NT "$nt" --set vfr "$vfr" --set steps "$steps" --set outevery "$every" --np "${5:-1}")
-  "$sweep" "$deck" "$d/lattice" "${fixed[@]}" --var seed 1
-  "$sweep" "$deck" "$d/jitter" "${fixed[@]}" --var jitter 0.1 --var seed "$seeds"
-  "$sweep" "$deck" "$d/poly" "${fixed[@]}" --var poly 0.1 --var seed "$seeds"
-  "$sweep" "$deck" "$d/poured" "${fixed[@]}" --set packing poured --var seed "$seeds"
+  local kind
+  for kind in $kinds; do
+    case $kind in
+      lattice) "$sweep" "$deck" "$d/lattice" "${fixed[@]}" --var seed 1 ;;
+      jitter) "$sweep" "$deck" "$d/jitter" "${fixed[@]}" --var jitter 0.1 --var seed "$seeds" ;;
+      poly) "$sweep" "$deck" "$d/poly" "${fixed[@]}" --var poly 0.1 --var seed "$seeds" ;;
+      poured) "$sweep" "$deck" "$d/poured" "${fixed[@]}" --set packing poured --var seed "$seeds" ;;
+      *) echo "disorder.sh: unknown kind $kind in KINDS (lattice, jitter, poly, poured)" >&2; exit 1 ;;
+    esac
+  done
 }
 
 # one size, both velocities: jitter and poly at the given amounts (comma-separated) over the seeds
@@ -87,13 +96,14 @@ for part in $parts; do
     large)  ensemble 71 5 150000 20; ensemble 71 0.5 600000 50 ;;
     large5) ensemble 71 5 150000 20 ;;
     large05) ensemble 71 0.5 600000 50 ;;
-    xl5) ensemble 101 5 150000 20 2 ;;    # 10201 discs on 2 MPI ranks
+    xl5) ensemble 101 5 150000 20 "${NP:-2}" ;;    # 10201 discs on 2 MPI ranks
+    xl05) ensemble 101 0.5 600000 50 "${NP:-2}" ;;
     fine47) amounts 47 600000 0.005 ;;    # the smallest disorder at 2209 discs: its period law
     ladder) amounts 27 400000 0.02,0.05 ;;    # the amount of disorder, 729 discs
     fine) amounts 27 400000 0.005 ;;    # the smallest: the lattice's bonds still within reach
     friction) friction 5 150000 20 ;;
     wallfreeze) frozen_wall 27; frozen_wall 47 ;;
     wallfreeze71) frozen_wall 71 ;;
-    *) echo "disorder.sh: unknown part $part (small, medium, large, large5, large05, ladder, fine, fine47, friction, wallfreeze, wallfreeze71, xl5)" >&2; exit 1 ;;
+    *) echo "disorder.sh: unknown part $part (small, medium, large, large5, large05, ladder, fine, fine47, friction, wallfreeze, wallfreeze71, xl5, xl05)" >&2; exit 1 ;;
   esac
 done
