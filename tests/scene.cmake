@@ -59,6 +59,16 @@ add_deck_test(scene_shearcell_norot ${CMAKE_SOURCE_DIR}/tests/decks/norot_spins.
   --expect "^norot spins: still 0 to 0, turning (?!0 to 0)")
 add_deck_test(scene_shearcell_bad_norot ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
   --var norot -1 --expect-error "ERROR: in.shearcell: norot = -1: must be >= 0 \\(a height in r\\)")
+# wallspin 1: the wall discs turn about fixed centres (their own integrator, forces zeroed) and
+# the wall's stresses come from fix setforce's sums; a bad value is an error naming it
+add_deck_test(scene_shearcell_wallspin ${CMAKE_SOURCE_DIR}/tests/decks/wallspin.in
+  --var shearcell ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell --var NT 7 --var steps 2000
+  --var thermo 1000 --var jitter 0.1 --var settle 5000 --var wallspin 1 --var out cell
+  --expect "^in.shearcell: wallspin 1: 7 wall discs turn about fixed centres$"
+  --expect "^wallspin spins: (?!0 to 0)" --expect "^wallspin velocities: 0 to 0, 0 to 0$"
+  --expect "^wallspin moved: 0 at most$" --expect "^wallspin stresses: shear [1-9]\\S* normal [1-9]")
+add_deck_test(scene_shearcell_bad_wallspin ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
+  --var wallspin yes --expect-error "ERROR: in.shearcell: wallspin = yes: must be 0 or 1 \\(1: the wall discs turn\\)")
 add_deck_test(scene_shearcell_options ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell
   --var NT 7 --var steps 2000 --var thermo 1000 --var toprot 1 --var dashpot 0 --var attract 0
   --var friction 0 --var layerevery 1000 --var ramp 0
@@ -69,7 +79,7 @@ add_deck_test(scene_shearcell_serial_mpi ${CMAKE_SOURCE_DIR}/examples/shearcell/
   --var NT 9 --var steps 3000 --var thermo 500 --same-as-np 2 --rtol 1e-7)
 set_tests_properties(scene_shearcell3d_smoke scene_shearcell_snapshots scene_shearcell_options
   scene_shearcell_serial_mpi scene_shearcell_snapshots_left_out scene_shearcell_bad_dumpimage
-  scene_shearcell_norot scene_shearcell_bad_norot
+  scene_shearcell_norot scene_shearcell_bad_norot scene_shearcell_wallspin scene_shearcell_bad_wallspin
   PROPERTIES LABELS "deck;scene")
 
 # the deck's disorder options (issue 13, doc/disorder.md), on 81-disc cells of a few thousand steps
