@@ -86,16 +86,27 @@ def last_step(path):
 
 
 def progress(folder):
-    """(step reached, steps asked) from a run's output files (the log is buffered, fix
-    ave/time files are flushed at every row), or None."""
+    """(step reached, steps asked, log step) of a run, or None.  The step comes from its output
+    files (fix ave/time files are flushed at every row); while they have no row yet (a shear
+    cell pours and settles first, with steps of their own) it is None and the log's last step
+    (the log is buffered) says how far the run is."""
     try:
         with open(os.path.join(folder, "params.json")) as f:
             total = int(float(json.load(f).get("steps", 0)))
     except (OSError, ValueError):
         return None
     files = [os.path.join(folder, n) for n in os.listdir(folder) if n.endswith(".dat")]
-    steps = [s for s in map(last_step, files + [os.path.join(folder, "log.lammps")]) if s]
-    return (max(steps) if steps else 0), total
+    steps = [s for s in map(last_step, files) if s is not None]
+    if steps:
+        return max(steps), total, None
+    return None, total, last_step(os.path.join(folder, "log.lammps")) or 0
+
+
+def describe(p):
+    """A run's progress (progress()) in words."""
+    if p[0] is None:
+        return f"no output rows yet (log at step {p[2]})"
+    return f"step {p[0]}/{p[1]}" + (f" ({100 * p[0] / p[1]:.0f}%)" if p[1] else "")
 
 
 # ---- the folder lock ------------------------------------------------------------------------
@@ -442,9 +453,8 @@ def sweep(args, runs):
             last = time.time()
             for name, (_, t0, folder, *_) in running.items():
                 p = progress(folder)
-                if p and p[1]:
-                    print(f"  {name}: step {p[0]}/{p[1]} ({100 * p[0] / p[1]:.0f}%), "
-                          f"{time.time() - t0:.0f} s", flush=True)
+                if p:
+                    print(f"  {name}: {describe(p)}, {time.time() - t0:.0f} s", flush=True)
     print(f"sweep: finished, {len(failed)} failed" + (f": {' '.join(failed)}" if failed else ""))
     return 1 if failed else 0
 
@@ -462,7 +472,7 @@ def status(folder):
         p = progress(sub)
         c = checkpoint(sub)
         damaged = [f"{d[0]} (step {d[1]})" for d in candidates(sub) if d[2] == "damaged"]
-        print(f"{n}: " + (f"step {p[0]}/{p[1]}" if p else "not started")
+        print(f"{n}: " + (describe(p) if p else "not started")
               + (f", last restart file {c[0]} at step {c[1]} ({verdicts[c[2]]})" if c else
                  (", no restart file" if p else ""))
               + (f", damaged: {', '.join(damaged)}" if damaged else ""))

@@ -95,6 +95,20 @@ def test_last_step_of_an_output_file(tmp_path):
     assert sweep.last_step(str(tmp_path / "none")) is None
 
 
+
+def test_progress_before_and_during_the_shear(tmp_path):
+    # a shear cell's log counts the pour's and the settle's steps (here 320000) before the
+    # shear of 150000 steps writes its first row: that is not 213 % of the run
+    (tmp_path / "params.json").write_text('{"steps": 150000}')
+    (tmp_path / "log.lammps").write_text("Step Time Atoms\n  320000  32  5112  1.5  3e-4\n")
+    p = sweep.progress(str(tmp_path))
+    assert p == (None, 150000, 320000)
+    assert sweep.describe(p) == "no output rows yet (log at step 320000)"
+    (tmp_path / "run.wall.dat").write_text("# TimeStep v_t v_shear v_normal\n2000 0.2 6.5 10000\n")
+    p = sweep.progress(str(tmp_path))
+    assert p == (2000, 150000, None)
+    assert sweep.describe(p) == "step 2000/150000 (1%)"
+
 CHUNKS = """# Chunk-averaged data for fix rowout and group mobile
 # Timestep Number-of-chunks Total-count
 # Chunk Ncount vx
