@@ -11,12 +11,14 @@ CLI:
                       quantity Q, Q (the mean over seeds), Q_se (its standard error, sd / sqrt(n),
                       sd with n - 1), Q_n and Q_values; DIRs are tools/sweep folders, FILEs
                       wall.dat files (one group, one seed each)
-  tools/stickslip.py --fit CSV [--x p --y mean]  fit mean shear = a + b p over CSV rows
+  tools/stickslip.py --fit CSV [MORE.csv ...] [--x p --y mean]  fit mean shear = a + b p over the
+                      rows of CSV and of the further CSV files
   tools/stickslip.py --repeats RUN.wall.dat [...]  the critical values in order and, for each lag
                       k, how far each is from the one k slips later (repeats()): near 0 at lag 4
                       for the paper's "four periodic critical values"
-  tools/stickslip.py --power CSV --x N --y period   fit y = c x^a over CSV rows (log-log, weighted
-                      by y_se where the CSV has it): the exponent a with its standard error
+  tools/stickslip.py --power CSV [MORE.csv ...] --x N --y period   fit y = c x^a over the rows
+                      (log-log, weighted by y_se where the CSV has it): the exponent a with its
+                      standard error
 
 An event (a slip) is a peak of the shear stress followed by a fall of more than `drop`
 times the signal's spread (95th minus 5th percentile), found on the signal smoothed over
@@ -355,8 +357,8 @@ def show_repeats(args):
 
 def fit_columns(path, args):
     """The columns --x, --y and --y's standard errors (None without a y_se column) of the rows
-    of the CSV file path that pass --where."""
-    rows = table.read_rows([path], args.where)
+    that pass --where, of the CSV file path and of any CSV files given as positional files."""
+    rows = table.read_rows([path] + args.files, args.where)
     se = [float(r[args.y + "_se"]) for r in rows] if rows and args.y + "_se" in rows[0] else None
     return [float(r[args.x]) for r in rows], [float(r[args.y]) for r in rows], se
 

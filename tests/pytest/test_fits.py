@@ -120,3 +120,20 @@ def test_repeating_critical_values():
     assert lags[3] == pytest.approx(0.0) and lags[6] == pytest.approx(0.0)
     assert lags[1] > 0.5
     assert stickslip.repeats([2.0] * 10) == {}          # no spread: nothing to say
+
+
+def test_fits_read_the_rows_of_several_csv_files(tmp_path):
+    # --fit and --power take further CSV files as positional arguments: the rows of all of
+    # them that pass --where, as if they were one file (here a 2D and a 3D table)
+    (tmp_path / "a.csv").write_text("N,p,mean,packing\n100,1e3,1400,poured\n400,1e4,5000,poured\n")
+    (tmp_path / "b.csv").write_text("NT,N,p,mean,packing\n5,1600,1e5,41000,poured\n5,1600,2e5,80000,lattice\n")
+    args = stickslip.parser().parse_args(
+        ["--fit", str(tmp_path / "a.csv"), str(tmp_path / "b.csv"), "--where", "packing", "poured"])
+    x, y, se = stickslip.fit_columns(args.fit, args)
+    assert x == [1e3, 1e4, 1e5] and y == [1400, 5000, 41000] and se is None
+    res = stickslip.fit_friction(x, y)
+    assert res["b"] == pytest.approx(0.4) and res["a"] == pytest.approx(1000.0)
+    args = stickslip.parser().parse_args(["--power", str(tmp_path / "a.csv"), str(tmp_path / "b.csv"),
+                                          "--x", "N", "--y", "p"])
+    x, _, _ = stickslip.fit_columns(args.power, args)
+    assert x == [100, 400, 1600, 1600]
