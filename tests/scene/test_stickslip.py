@@ -118,11 +118,11 @@ class Fit(unittest.TestCase):
 class SweepTable(unittest.TestCase):
     """run_table reads tools/sweep folders and flags runs whose slab left the wall."""
 
-    def make_run(self, top, name, p, ytop_end, normal):
+    def make_run(self, top, name, p, ytop_end, normal, ytop_start=46.7):
         t, s = sawtooth()
         folder = os.path.join(top, name)
         os.makedirs(folder)
-        ytop = np.full_like(t, 46.7)
+        ytop = np.full_like(t, ytop_start)
         ytop[-1] = ytop_end
         rows = np.column_stack([np.round(t / 1e-4), t, s, np.full_like(t, normal), 0 * t + 0.25, ytop])
         np.savetxt(os.path.join(folder, "run.wall.dat"), rows, header="fix ave/time")
@@ -134,13 +134,16 @@ class SweepTable(unittest.TestCase):
             self.make_run(top, "p1e4", "1e4", 46.7, 1e4)
             self.make_run(top, "thrown", "10", 300.0, 10.0)     # the slab flew off
             self.make_run(top, "unloaded", "1e3", 46.7, 50.0)   # the wall does not carry p
+            self.make_run(top, "risen", "1e4", 49.2, 1e4)       # 2.5 r: 5 % of 46.7 is 2.3
+            self.make_run(top, "dilated", "1e4", 145.7, 1e4, 140.7)   # a tall cell, 5 r: 3.6 %
             os.makedirs(os.path.join(top, "unfinished"))        # no done marker: skipped
             open(os.path.join(top, "unloaded", "log.lammps"), "w").write(
                 "WARNING: Pair gran/hooke/cohesive: overlap 0.5 of atoms 5 and 4 exceeds overlap/warn 0.25\n")
             rows = {r["run"].split("/")[-1]: r for r in stickslip.run_table([top], 0.3, 0.0)}
         self.assertEqual([rows[n]["overlap_warned"] for n in ("p1e4", "thrown", "unloaded")], [0, 0, 1])
-        self.assertEqual(sorted(rows), ["p1e4", "thrown", "unloaded"])
-        self.assertEqual([rows[n]["cell_ok"] for n in ("p1e4", "thrown", "unloaded")], [1, 0, 0])
+        self.assertEqual(sorted(rows), ["dilated", "p1e4", "risen", "thrown", "unloaded"])
+        self.assertEqual([rows[n]["cell_ok"] for n in ("p1e4", "thrown", "unloaded", "risen", "dilated")],
+                         [1, 0, 0, 0, 1])
         self.assertAlmostEqual(rows["p1e4"]["period"], 3.0, delta=0.05)
         self.assertEqual(rows["p1e4"]["wallclock_s"], 12.5)
         self.assertEqual(rows["p1e4"]["slab_v"], 0.5)    # mean vslab 0.25 at v_fr 0.5
