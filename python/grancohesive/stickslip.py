@@ -187,11 +187,12 @@ def run_table(folders, drop, tmin, smooth=0.1):
             row.update(params)
             row.update(summary(d["time"], d["shear"], drop, tmin, d.get("normal"), width))
             # the slab is still a cell on the wall: at the end the top row is less than a
-            # diameter, or 5 % of the cell's height, above its start (it hops up at slips and
-            # comes back; a tall packing dilates by a few r while it shears, 4 to 6 r at 5041
-            # discs), and over whole cycles the wall carried the load (force balance).  Both
-            # fail at v_fr = 5 with p <= 100, where the first slip throws the slab off the wall
-            ok = "ytop" not in d or d["ytop"][-1] - d["ytop"][0] < max(2.0, 0.05 * d["ytop"][0])
+            # diameter, or 10 % of the cell's height, above its start (it hops up at slips and
+            # comes back; a tall poured packing dilates while it shears, by 4 to 7 r at 5041
+            # discs and 15 r, 7.5 %, at 10201), and over whole cycles the wall carried the load
+            # (force balance).  Both fail at v_fr = 5 with p <= 100, where the first slip
+            # throws the slab off the wall
+            ok = "ytop" not in d or d["ytop"][-1] - d["ytop"][0] < max(2.0, 0.1 * d["ytop"][0])
             # how far the top row rose over the run: a dilating (disordered) packing rises by a
             # few r without leaving the wall, so look at it beside cell_ok
             row["rise"] = float(d["ytop"][-1] - d["ytop"][0]) if "ytop" in d else float("nan")

@@ -134,8 +134,8 @@ class SweepTable(unittest.TestCase):
             self.make_run(top, "p1e4", "1e4", 46.7, 1e4)
             self.make_run(top, "thrown", "10", 300.0, 10.0)     # the slab flew off
             self.make_run(top, "unloaded", "1e3", 46.7, 50.0)   # the wall does not carry p
-            self.make_run(top, "risen", "1e4", 49.2, 1e4)       # 2.5 r: 5 % of 46.7 is 2.3
-            self.make_run(top, "dilated", "1e4", 145.7, 1e4, 140.7)   # a tall cell, 5 r: 3.6 %
+            self.make_run(top, "risen", "1e4", 52.0, 1e4)       # 5.3 r: 10 % of 46.7 is 4.7
+            self.make_run(top, "dilated", "1e4", 217.4, 1e4, 202.3)   # a tall cell, 15 r: 7.5 %
             os.makedirs(os.path.join(top, "unfinished"))        # no done marker: skipped
             open(os.path.join(top, "unloaded", "log.lammps"), "w").write(
                 "WARNING: Pair gran/hooke/cohesive: overlap 0.5 of atoms 5 and 4 exceeds overlap/warn 0.25\n")
