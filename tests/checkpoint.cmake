@@ -51,5 +51,9 @@ add_checkpoint_test(checkpoint_resume_poured PLAIN ${checkpoint}/test_checkpoint
 # finished sweep set back to its last chunk end; the newest file with a checksum that differs,
 # without a checksum (LAMMPS cannot read it: the resume fails, the older file is taken), both
 # damaged (step 0): every output and restart file byte for byte as the uninterrupted sweep
+# tools/sweep --longer: a poured cell's run of 600 steps continued to 1200 from its restart file
+# ends byte for byte as the run of 1200 steps, without a second pour or settle; more steps
+# without --longer, fewer steps, and a run without restart files are refused
+add_checkpoint_test(checkpoint_sweep_longer PLAIN ${checkpoint}/test_sweep_longer.py)
 add_checkpoint_test(checkpoint_sweep_damaged PLAIN ${checkpoint}/test_sweep_damaged.py)
 add_checkpoint_test(checkpoint_sweep_damaged_np2 PLAIN ${checkpoint}/test_sweep_damaged.py --np 2)

@@ -1,7 +1,7 @@
 """Run a LAMMPS deck over the product of parameter lists, resumably.
 
   tools/sweep DECK DIR --var NT 27,47 --var p 1e3,1e4 [--set steps 400000] [--np 2]
-              [--jobs 1] [--detach] [--wait]
+              [--jobs 1] [--detach] [--wait] [--longer]
   tools/sweep --status DIR
 
 Each run gets its own folder DIR/<name>/ (name built from the swept values, e.g. NT27_p1e4),
@@ -19,7 +19,11 @@ DIR stops at once with a message naming the folder and the pid of the sweep hold
 with --wait, waits until that sweep has ended.  A folder's runs keep their settings: a sweep
 that would give an existing run other variables (--var, --set), another deck, or (for a run
 to be continued) another --np stops before it starts anything, naming the run, the setting
-and both values; use another DIR, or remove the run's folder to run it again.
+and both values; use another DIR, or remove the run's folder to run it again.  The one
+exception is --longer: a run made with fewer steps, and otherwise the same settings, is
+continued to this sweep's steps from its newest good restart file (finished or not), so that it
+ends as the longer run would have, its pour and settle not repeated; a run with no restart file
+to continue from (made without restartevery) is refused.
 
 Restart files: while a run goes on, the sweep takes the SHA-256 of each restart file once it
 is complete (LAMMPS's closing marker written, the file no longer changing) into sweep.json.
@@ -202,12 +206,29 @@ def shown(value):
     return "not set" if value is None else str(value)
 
 
-def differences(folder, params, deck, np):
+def longer(old, params):
+    """Whether params asks a run of settings old for more steps and nothing else."""
+    try:
+        more = float(params.get("steps")) > float(old.get("steps"))
+    except (TypeError, ValueError):
+        return False
+    return more and dict(old, steps=None) == dict(params, steps=None)
+
+
+def differences(folder, params, deck, np, extend=False):
     """What differs between a run folder's recorded settings and this sweep's, one
-    'setting: X there, Y here' each; [] for a folder never started or of the same settings."""
+    'setting: X there, Y here' each; [] for a folder never started or of the same settings.
+    extend (--longer): more steps than the run was made with is no difference where the run
+    has a restart file to continue from."""
     old = load_json(os.path.join(folder, "params.json"))
     if not isinstance(old, dict):
         return []
+    if extend and longer(old, params):
+        if checkpoint(folder):
+            old = dict(old, steps=params["steps"])
+        else:
+            return [f"steps = {old['steps']} there, {params['steps']} here: --longer continues a run "
+                    f"from its restart files, and this run has none (made without restartevery)"]
     diffs = [f"{k} = {shown(old.get(k))} there, {shown(params.get(k))} here"
              for k in list(old) + [k for k in params if k not in old] if old.get(k) != params.get(k)]
     rec = load_json(os.path.join(folder, RECORD), {})
@@ -395,7 +416,8 @@ def start(deck, folder, params, np, name="", tried=()):
 def refused(args, runs):
     """Whether a run of the plan exists in DIR with other settings (said on stderr)."""
     deck = os.path.realpath(args.deck)
-    clashes = [(n, d) for n, p in runs for d in [differences(os.path.join(args.dir, n), p, deck, args.np)] if d]
+    clashes = [(n, d) for n, p in runs
+               for d in [differences(os.path.join(args.dir, n), p, deck, args.np, args.longer)] if d]
     if not clashes:
         return False
     print(f"sweep: {args.dir} holds runs made with other settings; nothing started:", file=sys.stderr)
@@ -408,7 +430,22 @@ def refused(args, runs):
     return True
 
 
+def lengthen(folder, params, name):
+    """--longer: a run made with fewer steps becomes an unfinished run of params (refused()
+    has checked that it has a restart file to continue from)."""
+    old = load_json(os.path.join(folder, "params.json"))
+    if not isinstance(old, dict) or not longer(old, params):
+        return
+    if os.path.exists(os.path.join(folder, "done")):
+        os.replace(os.path.join(folder, "done"), os.path.join(folder, f"done.steps{old['steps']}"))
+    save_json(os.path.join(folder, "params.json"), params)
+    print(f"  {name}: made longer, steps {old['steps']} -> {params['steps']}", flush=True)
+
+
 def sweep(args, runs):
+    if args.longer:
+        for n, p in runs:
+            lengthen(os.path.join(args.dir, n), p, n)
     todo = [(n, p) for n, p in runs if not os.path.exists(os.path.join(args.dir, n, "done"))]
     print(f"sweep: {len(runs)} runs, {len(runs) - len(todo)} already done, "
           f"{len(todo)} to run, {args.jobs} at a time on {args.np} rank(s) each", flush=True)
@@ -494,6 +531,8 @@ def main():
     ap.add_argument("--wait", action="store_true",
                     help="if another sweep holds DIR, wait for it to end (default: stop at once)")
     ap.add_argument("--status", metavar="DIR", help="show the state of a sweep folder")
+    ap.add_argument("--longer", action="store_true",
+                    help="continue runs of DIR made with fewer steps to these steps, from their restart files")
     args = ap.parse_args()
     if args.status:
         return status(args.status)
