@@ -29,6 +29,7 @@ first: the time of the first peak.
 """
 import argparse
 import csv
+import glob
 import json
 import math
 import os
@@ -206,11 +207,12 @@ def run_table(folders, drop, tmin, smooth=0.1):
             row["cell_ok"] = int(ok)
             # the style warned of an overlap beyond overlap/warn: the load was more than the
             # springs carry (or dt too large), the run's numbers are not the model's
-            try:
-                with open(os.path.join(sub, "log.lammps"), errors="replace") as f:
-                    row["overlap_warned"] = int("exceeds overlap/warn" in f.read())
-            except OSError:
-                row["overlap_warned"] = 0
+            # in any part of the run: a resumed run (tools/sweep) keeps the logs of its earlier
+            # parts as log.lammps.1, .2, ...
+            row["overlap_warned"] = 0
+            for log in glob.glob(os.path.join(sub, "log.lammps*")):
+                with open(log, errors="replace") as f:
+                    row["overlap_warned"] |= int("exceeds overlap/warn" in f.read())
             wallclock = open(os.path.join(sub, "done")).read().split()[0]
             row["wallclock_s"] = float(wallclock)
             rows.append(row)

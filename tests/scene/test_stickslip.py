@@ -136,12 +136,16 @@ class SweepTable(unittest.TestCase):
             self.make_run(top, "unloaded", "1e3", 46.7, 50.0)   # the wall does not carry p
             self.make_run(top, "risen", "1e4", 52.0, 1e4)       # 5.3 r: 10 % of 46.7 is 4.7
             self.make_run(top, "dilated", "1e4", 217.4, 1e4, 202.3)   # a tall cell, 15 r: 7.5 %
+            self.make_run(top, "resumed", "1e4", 46.7, 1e4)     # warned in an earlier part
+            open(os.path.join(top, "resumed", "log.lammps.1"), "w").write(
+                "WARNING: Pair gran/hooke/cohesive: overlap 0.5 of atoms 9 and 8 exceeds overlap/warn 0.25\n")
+            open(os.path.join(top, "resumed", "log.lammps"), "w").write("in.shearcell: resuming from run.restart.1\n")
             os.makedirs(os.path.join(top, "unfinished"))        # no done marker: skipped
             open(os.path.join(top, "unloaded", "log.lammps"), "w").write(
                 "WARNING: Pair gran/hooke/cohesive: overlap 0.5 of atoms 5 and 4 exceeds overlap/warn 0.25\n")
             rows = {r["run"].split("/")[-1]: r for r in stickslip.run_table([top], 0.3, 0.0)}
-        self.assertEqual([rows[n]["overlap_warned"] for n in ("p1e4", "thrown", "unloaded")], [0, 0, 1])
-        self.assertEqual(sorted(rows), ["dilated", "p1e4", "risen", "thrown", "unloaded"])
+        self.assertEqual([rows[n]["overlap_warned"] for n in ("p1e4", "thrown", "unloaded", "resumed")], [0, 0, 1, 1])
+        self.assertEqual(sorted(rows), ["dilated", "p1e4", "resumed", "risen", "thrown", "unloaded"])
         self.assertEqual([rows[n]["cell_ok"] for n in ("p1e4", "thrown", "unloaded", "risen", "dilated")],
                          [1, 0, 0, 0, 1])
         self.assertAlmostEqual(rows["p1e4"]["period"], 3.0, delta=0.05)
