@@ -223,7 +223,8 @@ def differences(folder, params, deck, np, extend=False):
     old = load_json(os.path.join(folder, "params.json"))
     if not isinstance(old, dict):
         return []
-    if extend and longer(old, params):
+    extending = extend and longer(old, params)
+    if extending:
         if checkpoint(folder):
             old = dict(old, steps=params["steps"])
         else:
@@ -234,7 +235,7 @@ def differences(folder, params, deck, np, extend=False):
     rec = load_json(os.path.join(folder, RECORD), {})
     if rec.get("deck") and rec["deck"] != deck:
         diffs.append(f"deck {rec['deck']} there, {deck} here")
-    unfinished = not os.path.exists(os.path.join(folder, "done"))
+    unfinished = extending or not os.path.exists(os.path.join(folder, "done"))
     if unfinished and rec.get("np") not in (None, np) and restart_files(folder):
         diffs.append(f"--np {rec['np']} there, {np} here (a run continues on the ranks it started "
                      f"on: its outputs are those of an uninterrupted run only then)")

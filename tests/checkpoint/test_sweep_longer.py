@@ -4,7 +4,8 @@
 A poured cell (25 discs, settled, sheared 600 steps in chunks of 200) made longer to 1200 steps
 ends byte for byte as the sweep that asked 1200 steps from the start (every output and restart
 file), without pouring or settling again; without --longer the same sweep is refused, naming
-steps; a run made without restart files, or asked for fewer steps, is refused with --longer too.
+steps; a run made without restart files, asked for fewer steps or to go on on other ranks is
+refused with --longer too.
 """
 import filecmp
 import glob
@@ -41,6 +42,9 @@ def main():
         plain = sweep(short, 1200)
         check(plain.returncode == 2 and "steps = 600 there, 1200 here" in plain.stdout,
               "without --longer more steps are refused, naming steps")
+        ranks = sweep(short, 1200, "--longer", "--np", "2")
+        check(ranks.returncode == 2 and "--np 1 there, 2 here" in ranks.stdout,
+              "--longer on other ranks than the run's is refused (its outputs would differ)")
         more = sweep(short, 1200, "--longer")
         check(more.returncode == 0 and "seed7: made longer, steps 600 -> 1200" in more.stdout
               and "resuming from run.restart.1 (step 600 of 1200" in more.stdout,
