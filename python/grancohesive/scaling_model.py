@@ -518,6 +518,11 @@ def serial_section(one):
     return md, model
 
 
+def ratio(a, b):
+    """a / b as 'N.NNx', or 'n/a' where b is 0 (a tiny run's timer below its resolution)."""
+    return f"{a / b:.2f}x" if b else "n/a"
+
+
 def two_rank_section(one, two, model):
     """The model at 1 and 2 ranks against the timed runs."""
     md = []
@@ -537,8 +542,8 @@ def two_rank_section(one, two, model):
         wall1 = median([r["loop_wall_s"] / steps for r in rs1])
         wall2 = median([r["loop_wall_s"] / steps for r in rs2])
         p1, p2 = model.parts(c, 1, "InfiniBand HDR"), model.parts(c, 2, "InfiniBand HDR")
-        crow.append([cell, int(N), f"{1e3 * pair1:.2f} / {1e3 * pair2:.2f} ({pair1 / pair2:.2f}x)",
-                     f"{1e3 * c1:.2f} / {1e3 * c2:.2f} ({c1 / c2:.2f}x)",
+        crow.append([cell, int(N), f"{1e3 * pair1:.2f} / {1e3 * pair2:.2f} ({ratio(pair1, pair2)})",
+                     f"{1e3 * c1:.2f} / {1e3 * c2:.2f} ({ratio(c1, c2)})",
                      f"{1e3 * p1['compute']:.2f} / {1e3 * p2['compute']:.2f}",
                      f"{1e3 * comm1:.3f} / {1e3 * comm2[0]:.3f} - {1e3 * comm2[-1]:.3f}",
                      f"{1e3 * p1['pack']:.3f} / {1e3 * (p2['pack'] + p2['latency'] + p2['bytes']):.3f}",
@@ -576,7 +581,7 @@ def pack3d_section(args):
         md.append(table(["", "1 rank", "2 ranks", "speedup"], [
             ["measured, quiet machine (doc/performance.md), ns per atom-step: run", f"{1e9 * run1:.1f}",
              f"{1e9 * wall2:.1f}", f"{run1 / wall2:.2f}"],
-            ["measured, quiet machine: Pair", f"{1e9 * pair1:.1f}", f"{1e9 * pair2:.1f}", f"{pair1 / pair2:.2f}"],
+            ["measured, quiet machine: Pair", f"{1e9 * pair1:.1f}", f"{1e9 * pair2:.1f}", f"{pair1 / pair2:.2f}" if pair2 else "n/a"],
             ["ghosts per rank (max), counted here", f"{G1:.0f}", f"{G2:.0f}", ""],
             ["model: Pair / 2 + rest / 2 + pack + latency + bytes", f"{1e9 * run1:.1f}",
              f"{1e9 * (pair1 + rest1) / 2:.1f} + {1e9 * cg * G2 / N:.1f} + {1e9 * lat:.2f} + {1e9 * byt:.1f} = "
