@@ -518,9 +518,9 @@ def serial_section(one):
     return md, model
 
 
-def ratio(a, b):
+def ratio(a, b, unit="x"):
     """a / b as 'N.NNx', or 'n/a' where b is 0 (a tiny run's timer below its resolution)."""
-    return f"{a / b:.2f}x" if b else "n/a"
+    return f"{a / b:.2f}{unit}" if b else "n/a"
 
 
 def two_rank_section(one, two, model):
@@ -581,7 +581,7 @@ def pack3d_section(args):
         md.append(table(["", "1 rank", "2 ranks", "speedup"], [
             ["measured, quiet machine (doc/performance.md), ns per atom-step: run", f"{1e9 * run1:.1f}",
              f"{1e9 * wall2:.1f}", f"{run1 / wall2:.2f}"],
-            ["measured, quiet machine: Pair", f"{1e9 * pair1:.1f}", f"{1e9 * pair2:.1f}", f"{pair1 / pair2:.2f}" if pair2 else "n/a"],
+            ["measured, quiet machine: Pair", f"{1e9 * pair1:.1f}", f"{1e9 * pair2:.1f}", ratio(pair1, pair2, "")],
             ["ghosts per rank (max), counted here", f"{G1:.0f}", f"{G2:.0f}", ""],
             ["model: Pair / 2 + rest / 2 + pack + latency + bytes", f"{1e9 * run1:.1f}",
              f"{1e9 * (pair1 + rest1) / 2:.1f} + {1e9 * cg * G2 / N:.1f} + {1e9 * lat:.2f} + {1e9 * byt:.1f} = "
