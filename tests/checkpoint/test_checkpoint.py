@@ -303,12 +303,12 @@ def refused_other_dimension(top, cell, resume):
     run(DECK3, cell3, v3, 1)
     refused(DECK2, cell3, dict(v3, out="shearcell3d", resume="shearcell3d.restart.1"),
             ["ERROR: in.shearcell: resume = shearcell3d.restart.1 holds a 3D cell (dim = 3 in "
-             "shearcell3d.restart.1.settings) and this run is 2D (dim = 2): resume a 3D cell with in.shearcell3d"],
+             "shearcell3d.restart.1.settings) and this run is 2D (dim = 2): a 3D cell goes to in.shearcell3d"],
             "a 3D restart file given to in.shearcell")
     refused(DECK3, cell, dict(resume, shearcell=DECK2, out="shearcell"),
             ["ERROR: in.shearcell: resume = shearcell.restart.2 holds a 2D cell (dim = 2 in "
-             "shearcell.restart.2.settings) and this run is 3D (dim = 3): resume a 3D cell with in.shearcell3d, "
-             "a 2D cell with in.shearcell"], "a 2D restart file given to in.shearcell3d")
+             "shearcell.restart.2.settings) and this run is 3D (dim = 3): a 3D cell goes to in.shearcell3d, "
+             "a 2D cell to in.shearcell"], "a 2D restart file given to in.shearcell3d")
 
 
 def resumes_with_free_changes(top, cell, resume):
