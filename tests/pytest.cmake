@@ -11,7 +11,7 @@ if(pytest_missing)
   return()
 endif()
 set(pytest_env ${test_env} "PYTHONDONTWRITEBYTECODE=1")
-foreach(part slips fits restarts tables thermo)
+foreach(part slips fits restarts tables thermo plan)
   add_test(NAME pytest_${part} COMMAND ${Python3_EXECUTABLE} -m pytest -v -p no:cacheprovider
     --basetemp=${test_tmp}/pytest_${part} --rootdir=${CMAKE_CURRENT_SOURCE_DIR}/pytest
     ${CMAKE_CURRENT_SOURCE_DIR}/pytest/test_${part}.py)

@@ -5,7 +5,9 @@
   tools/sweep --status DIR
 
 Each run gets its own folder DIR/<name>/ (name built from the swept values, e.g. NT27_p1e4),
-where the deck runs with `-var out run` plus the swept and fixed variables; params.json
+where the deck runs with `-var out run` plus the swept and fixed variables (a fixed value's
+{X} is the run's value of the swept X: --set fromcell ../../cells/seed{seed}/run.settled.restart
+--var seed 1,2 shears each seed's saved cell; paths are seen from the run's folder); params.json
 records them, sweep.json the deck, the ranks and a checksum of each restart file.  A run that
 finishes writes DIR/<name>/done: a second call skips it, so an interrupted sweep resumes where
 it stopped.  An unfinished run continues from its newest good restart file run.restart.1 or
@@ -62,11 +64,24 @@ def run_name(values):
     return "_".join(f"{k}{v}" for k, v in values) or "run"
 
 
+FIELD = re.compile(r"\{(\w+)\}")
+
+
+def unknown_fields(swept, fixed):
+    """the {name} fields of fixed values that name no swept variable: [(variable, name)]"""
+    names = {n for n, _ in swept}
+    return [(n, f) for n, v in fixed for f in FIELD.findall(v) if f not in names]
+
+
 def plan(swept, fixed):
+    """(name, params) of every run; a fixed value's {name} fields take that run's swept values
+    (--set fromcell cells/seed{seed}/run.settled.restart --var seed 1,2)"""
     names = [n for n, _ in swept]
     for combo in itertools.product(*[vals for _, vals in swept]):
         values = list(zip(names, combo))
-        yield run_name(values), dict(values + fixed)
+        own = dict(values)
+        filled = [(n, FIELD.sub(lambda m: own[m.group(1)], v)) for n, v in fixed]
+        yield run_name(values), dict(values + filled)
 
 
 def last_step(path):
@@ -524,7 +539,7 @@ def main():
     ap.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "V1,V2"),
                     help="a swept variable and its comma-separated values")
     ap.add_argument("--set", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
-                    help="a variable held fixed over the sweep")
+                    help="a variable held fixed over the sweep; {X} in VALUE: the run's value of --var X")
     ap.add_argument("--np", type=int, default=1, help="MPI ranks per run")
     ap.add_argument("--jobs", type=int, default=1, help="runs at the same time")
     ap.add_argument("--every", type=float, default=60.0, help="seconds between progress lines")
@@ -541,6 +556,8 @@ def main():
         ap.error("DECK and DIR are required")
     swept = [(n, v.split(",")) for n, v in args.var]
     fixed = [(n, v) for n, v in args.set]
+    for name, field in unknown_fields(swept, fixed):
+        ap.error(f"--set {name}: {{{field}}} names no --var (the fields of a fixed value are swept variables)")
     os.makedirs(args.dir, exist_ok=True)
     lock = lock_folder(args.dir, args.wait)
     if lock is None:
