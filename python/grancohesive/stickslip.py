@@ -235,9 +235,14 @@ def mean_se(values):
     return float(v.mean()), se, n
 
 
+# run parameters that say where a run's cell came from, not what it is: a run from a saved cell
+# (its path differs per seed) and a run without one are the same cell (doc/checkpoints.md)
+PROVENANCE = ("fromcell", "savecell")
+
+
 def ensemble(rows, keys=ENSEMBLE_KEYS, seed="seed"):
     """Group run_table() rows (or any dicts with the key _params, the names of the run's
-    parameters) that differ only in `seed`; one row per group with its parameters, `seeds`
+    parameters) that differ only in `seed` (and in PROVENANCE); one row per group with its parameters, `seeds`
     (the seeds, ;-separated), `runs`, `cells_ok` (how many of them kept their slab on the wall),
     `overlap_warned` (how many had the style's overlap warning),
     N (NT^2, times NZ in 3D: dim 3, or NZ given without dim; where NT is a parameter) and for
@@ -245,7 +250,7 @@ def ensemble(rows, keys=ENSEMBLE_KEYS, seed="seed"):
     Q (mean over the seeds), Q_se, Q_n (finite values), Q_values (per seed, ;-separated)."""
     groups = {}
     for r in rows:
-        names = [k for k in r.get("_params", []) if k != seed]
+        names = [k for k in r.get("_params", []) if k != seed and k not in PROVENANCE]
         ident = tuple((k, str(r[k])) for k in sorted(names))
         groups.setdefault(ident, []).append(r)
     out = []

@@ -115,6 +115,16 @@ def test_ensemble_groups_the_seeds():
     assert groups["47"]["cells_ok"] == 0 and groups["47"]["period_n"] == 1
 
 
+def test_ensemble_groups_runs_from_each_seeds_saved_cell():
+    rows = [{"_params": ["NT", "seed", "fromcell"], "NT": 27, "seed": s, "period": float(s), "cell_ok": 1,
+             "fromcell": f"../../cells/seed{s}/run.settled.restart"} for s in (1, 2)]
+    rows.append({"_params": ["NT", "seed", "savecell"], "NT": 27, "seed": 3, "period": 3.0, "cell_ok": 1,
+                 "savecell": 1})
+    groups = stickslip.ensemble(rows, keys=("period",))
+    assert len(groups) == 1 and groups[0]["seeds"] == "1;2;3" and "fromcell" not in groups[0]
+    assert groups[0]["period"] == pytest.approx(2.0)
+
+
 def test_repeating_critical_values():
     lags = stickslip.repeats([1.0, 5.0, 2.0] * 4)
     assert lags[3] == pytest.approx(0.0) and lags[6] == pytest.approx(0.0)
