@@ -31,6 +31,17 @@ add_test(NAME scene_shearcell3d_stickslip COMMAND ${Python3_EXECUTABLE} ${scene}
 set_tests_properties(scene_shearcell3d_stickslip PROPERTIES ENVIRONMENT "${test_env}" LABELS scene
   TIMEOUT 1800)
 
+# the time unit stretched by tau = 1/sqrt(10): kn x 10, gamman and gammas x sqrt(10), p x 10, vfr x
+# sqrt(10), dt and ramp / sqrt(10) give the same run (wall.dat's time x tau, stresses x 10, bulk vx
+# x sqrt(10)) to its 6 printed digits, 2D and 3D, through the first slip: a stiffer spring is a
+# slower shear at a lower p / kn (doc/disorder.md)
+add_test(NAME scene_shearcell_similarity COMMAND ${Python3_EXECUTABLE} ${scene}/check_similarity.py
+  --var steps 30000)
+add_test(NAME scene_shearcell3d_similarity COMMAND ${Python3_EXECUTABLE} ${scene}/check_similarity.py
+  --deck 3d --var steps 30000)
+set_tests_properties(scene_shearcell_similarity scene_shearcell3d_similarity PROPERTIES
+  ENVIRONMENT "${test_env}" LABELS scene TIMEOUT 1800)
+
 # the deck's other branches start and run: 3D variant, rotating top row, every term off but kn,
 # rows' velocity, and snapshots (dump image: the GRAPHICS package from LAMMPS 2026 on)
 add_deck_test(scene_shearcell3d_smoke ${CMAKE_SOURCE_DIR}/examples/shearcell/in.shearcell3d
