@@ -6,9 +6,10 @@
 A poured polydisperse cell (81 discs; the 3D deck 5 x 5 x 3 spheres) run with savecell 1 writes
 its poured and its settled cell, each with a settings record of its stage, and is otherwise the
 run without savecell, byte for byte.  Runs from those cells, with the same settings, end byte for
-byte as the run that wrote them; from the settled cell at another vfr, byte for byte as the full
-run at that vfr (pour and settle do not depend on vfr); from the poured cell under another p, as
-the full run under that p.  A run from a saved cell continues from its own restart files.
+byte as the run that wrote them; from the settled cell at another vfr (alone, and with
+wallfreeze, norot, wallspin, outevery, layerevery changed too), byte for byte as the full run
+with those values (pour and settle do not depend on them); from the poured cell under another
+p, as the full run under that p.  A run from a saved cell continues from its own restart files.
 Refused, naming the value, before a file is touched: a setting the stage fixes (p for a settled
 cell, kn for a poured one), a saved cell given to resume, a shear's restart file given to
 fromcell, a file that is not there, savecell 2.
@@ -75,7 +76,8 @@ def main():
             same_outputs(at("saver"), at(f"from_{stage}"), f"from the {stage} cell against the run that wrote it")
 
         # what the stage lets change gives the full run with that change
-        for stage, change in (("settled", {"vfr": 2}), ("poured", {"p": "2e4"})):
+        shear = {"vfr": 2, "wallfreeze": 2, "norot": 3, "wallspin": 1, "outevery": 50, "layerevery": 250}
+        for stage, change in (("settled", {"vfr": 2}), ("settled", shear), ("poured", {"p": "2e4"})):
             name = "_".join(f"{k}{val}" for k, val in change.items())
             run(deck, at(f"full_{name}"), dict(v, **change), args.np)
             run(deck, at(f"from_{stage}_{name}"), dict(v, fromcell=saved[stage], **change), args.np)
