@@ -56,9 +56,9 @@ add_checkpoint_test(checkpoint_resume_poured PLAIN ${checkpoint}/test_checkpoint
 # without --longer, fewer steps, and a run without restart files are refused
 add_checkpoint_test(checkpoint_sweep_longer PLAIN ${checkpoint}/test_sweep_longer.py)
 # savecell 1 / fromcell FILE: a poured cell's poured and settled stages saved; runs from them end
-# byte for byte as the run that wrote them, as the full run at another vfr, wallfreeze, norot, wallspin
-# (settled) or p (poured),
-# and resume; a setting the stage fixes, a saved cell to resume, a shear's file to fromcell refused
+# byte for byte as the run that wrote them, as the full run at another vfr (and wallfreeze, norot,
+# wallspin ...: settled) or p (poured), and resume; a setting the stage fixes, a saved cell to
+# resume, a shear's file to fromcell refused
 add_checkpoint_test(checkpoint_savecell PLAIN ${checkpoint}/test_savecell.py)
 add_checkpoint_test(checkpoint_savecell_np2 PLAIN ${checkpoint}/test_savecell.py --np 2)
 add_checkpoint_test(checkpoint_savecell_3d PLAIN ${checkpoint}/test_savecell.py --deck 3d)
