@@ -47,10 +47,6 @@ add_checkpoint_test(checkpoint_sweep_kill_group_np2 PLAIN ${checkpoint}/test_swe
 # run settles no more and takes the full load, as the settled run did)
 add_checkpoint_test(checkpoint_resume_poured PLAIN ${checkpoint}/test_checkpoint.py resume
   --var packing poured --var poly 0.1 --var settle 500 --var restartevery 200 --var steps 1000)
-# tools/sweep and a damaged restart file (4 kB in its middle overwritten, markers intact): a
-# finished sweep set back to its last chunk end; the newest file with a checksum that differs,
-# without a checksum (LAMMPS cannot read it: the resume fails, the older file is taken), both
-# damaged (step 0): every output and restart file byte for byte as the uninterrupted sweep
 # tools/sweep --longer: a poured cell's run of 600 steps continued to 1200 from its restart file
 # ends byte for byte as the run of 1200 steps, without a second pour or settle; more steps
 # without --longer, fewer steps, and a run without restart files are refused
@@ -62,5 +58,9 @@ add_checkpoint_test(checkpoint_sweep_longer PLAIN ${checkpoint}/test_sweep_longe
 add_checkpoint_test(checkpoint_savecell PLAIN ${checkpoint}/test_savecell.py)
 add_checkpoint_test(checkpoint_savecell_np2 PLAIN ${checkpoint}/test_savecell.py --np 2)
 add_checkpoint_test(checkpoint_savecell_3d PLAIN ${checkpoint}/test_savecell.py --deck 3d)
+# tools/sweep and a damaged restart file (4 kB in its middle overwritten, markers intact): a
+# finished sweep set back to its last chunk end; the newest file with a checksum that differs,
+# without a checksum (LAMMPS cannot read it: the resume fails, the older file is taken), both
+# damaged (step 0): every output and restart file byte for byte as the uninterrupted sweep
 add_checkpoint_test(checkpoint_sweep_damaged PLAIN ${checkpoint}/test_sweep_damaged.py)
 add_checkpoint_test(checkpoint_sweep_damaged_np2 PLAIN ${checkpoint}/test_sweep_damaged.py --np 2)

@@ -242,9 +242,9 @@ PROVENANCE = ("fromcell", "savecell")
 
 def ensemble(rows, keys=ENSEMBLE_KEYS, seed="seed"):
     """Group run_table() rows (or any dicts with the key _params, the names of the run's
-    parameters) that differ only in `seed` (and in PROVENANCE); one row per group with its parameters, `seeds`
-    (the seeds, ;-separated), `runs`, `cells_ok` (how many of them kept their slab on the wall),
-    `overlap_warned` (how many had the style's overlap warning),
+    parameters) that differ only in `seed` (and in PROVENANCE); one row per group with its
+    parameters, `seeds` (the seeds, ;-separated), `runs`, `cells_ok` (how many of them kept
+    their slab on the wall), `overlap_warned` (how many had the style's overlap warning),
     N (NT^2, times NZ in 3D: dim 3, or NZ given without dim; where NT is a parameter) and for
     each quantity Q of keys:
     Q (mean over the seeds), Q_se, Q_n (finite values), Q_values (per seed, ;-separated)."""
