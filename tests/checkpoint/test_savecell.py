@@ -21,7 +21,6 @@ import re
 import shutil
 import sys
 
-TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from grancohesive import lammps_run
 from test_checkpoint import DECK2, DECK3, check, outputs, refused, report, run
 
