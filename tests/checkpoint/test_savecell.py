@@ -15,14 +15,13 @@ cell, kn for a poured one), a saved cell given to resume, a shear's restart file
 fromcell, a file that is not there, savecell 2.
 """
 import argparse
-import filecmp
 import os
 import re
 import shutil
 import sys
 
 from grancohesive import lammps_run
-from test_checkpoint import DECK2, DECK3, check, outputs, refused, report, run
+from test_checkpoint import DECK2, DECK3, check, refused, report, run, same_files
 
 STAGES = ("poured", "settled")
 
@@ -30,13 +29,6 @@ STAGES = ("poured", "settled")
 def said(log, what):
     """the deck printed it (a LAMMPS log echoes the commands too: only lines that start so)"""
     return re.search(r"^in\.shearcell: " + what, log, re.M)
-
-
-def same_outputs(a, b, what):
-    names = outputs(a, restarts=False)
-    differ = [n for n in names if not filecmp.cmp(os.path.join(a, n), os.path.join(b, n), shallow=False)]
-    check(names and names == outputs(b, restarts=False) and not differ,
-          f"{what}: {' '.join(names)} byte for byte" + (f" (differ: {' '.join(differ)})" if differ else ""))
 
 
 def cell_vars(deck3):
@@ -65,14 +57,15 @@ def main():
             check(os.path.exists(path) and "variable rs_wasstep string 0" in record and
                   f"variable rs_wasstage string {stage}" in record,
                   f"savecell 1 writes the {stage} cell {os.path.basename(path)} with its record (step 0, {stage})")
-        same_outputs(at("plain"), at("saver"), "savecell 1 against the same run without it")
+        same_files(at("plain"), at("saver"), "savecell 1 against the same run without it", restarts=False)
 
         for stage, path in saved.items():
             _, log = run(deck, at(f"from_{stage}"), dict(v, fromcell=path), args.np)
             check(said(log, f"fromcell: the {stage} cell of ") and not said(log, "poured ") and
                   bool(said(log, "settled under")) == (stage == "poured"),
                   f"from the {stage} cell: no pour" + (", a settle" if stage == "poured" else ", no settle"))
-            same_outputs(at("saver"), at(f"from_{stage}"), f"from the {stage} cell against the run that wrote it")
+            same_files(at("saver"), at(f"from_{stage}"), f"from the {stage} cell against the run that wrote it",
+                       restarts=False)
 
         # what the stage lets change gives the full run with that change
         shear = {"vfr": 2, "wallfreeze": 2, "norot": 3, "wallspin": 1, "outevery": 50, "layerevery": 250}
@@ -80,8 +73,8 @@ def main():
             name = "_".join(f"{k}{val}" for k, val in change.items())
             run(deck, at(f"full_{name}"), dict(v, **change), args.np)
             run(deck, at(f"from_{stage}_{name}"), dict(v, fromcell=saved[stage], **change), args.np)
-            same_outputs(at(f"full_{name}"), at(f"from_{stage}_{name}"),
-                         f"from the {stage} cell with {name} against the full run with {name}")
+            same_files(at(f"full_{name}"), at(f"from_{stage}_{name}"),
+                       f"from the {stage} cell with {name} against the full run with {name}", restarts=False)
 
         # a run from a saved cell, in chunks, resumed from its restart file of the middle
         chunked = dict(v, fromcell=saved["settled"], vfr=2, restartevery=v["steps"] // 2)
@@ -90,7 +83,8 @@ def main():
         _, log = run(deck, at("resumed"), dict(chunked, resume=f"{out}.restart.1"), args.np)
         check(said(log, f"resuming from {out}.restart.1 at step {v['steps'] // 2}"),
               "a run from a saved cell resumes from its own restart file (fromcell still on its command line)")
-        same_outputs(at("chunked"), at("resumed"), "resumed against the uninterrupted run from the saved cell")
+        same_files(at("chunked"), at("resumed"), "resumed against the uninterrupted run from the saved cell",
+                   restarts=False)
 
         if deck3 or args.np > 1:
             return report()

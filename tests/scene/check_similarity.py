@@ -16,18 +16,19 @@ import math
 import os
 import sys
 
+import numpy as np
+
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from grancohesive import lammps_run
+from grancohesive import lammps_run, stickslip
+from check_disorder import check
+from run_deck import finish
 
 DECKS = {"2d": ("in.shearcell", "shearcell"), "3d": ("in.shearcell3d", "shearcell3d")}
 RTOL = 1e-5     # 6 printed digits
 BASE = {"kn": 5e6, "gamman": 1e3, "gammas": 30.0, "p": 1e4, "vfr": 0.5, "dt": 1e-4, "ramp": 0.05}
 POWER = {"kn": -2, "gamman": -1, "gammas": -1, "p": -2, "vfr": -1, "dt": 1, "ramp": 1}  # value * tau^POWER
-COLUMNS = [("step", 0), ("time", 1), ("shear", -2), ("normal", -2), ("vslab", -1), ("ytop", 0)]
-
-
-def rows(path):
-    return [[float(w) for w in line.split()] for line in open(path) if line.strip() and line[0] != "#"]
+# wall.dat's columns (stickslip.COLUMNS) of the stiffer run: the reference's times tau^SCALE
+SCALE = {"step": 0, "time": 1, "shear": -2, "normal": -2, "vslab": -1, "ytop": 0}
 
 
 def main():
@@ -53,23 +54,19 @@ def main():
             code, text = lammps_run.run(lammps_run.command(deck, v, 1, screen=False), folder, timeout=1800)
             if code != 0:
                 sys.exit(f"FAIL: the {name} run exited with {code}:\n{text[-3000:]}")
-            tables[name] = rows(os.path.join(folder, f"{out}.wall.dat"))
+            tables[name] = stickslip.load_wall(os.path.join(folder, f"{out}.wall.dat"))
         ref, stiff = tables["reference"], tables["stiffer"]
-        if len(ref) != len(stiff) or len(ref) < 10:
-            failures.append(f"{len(ref)} and {len(stiff)} rows")
-        for k, (col, power) in enumerate(COLUMNS):
-            worst = max(abs(b[k] - a[k] * tau ** power) / max(abs(a[k] * tau ** power), 1e-300)
-                        for a, b in zip(ref, stiff))
-            ok = worst < RTOL
-            print(f"{'ok:  ' if ok else 'FAIL:'} {col} scales by tau^{power}: largest relative difference {worst:.2e}")
-            if not ok:
-                failures.append(col)
-        moved = max(abs(r[2]) for r in ref) > 0 and max(r[4] for r in ref) > 0
-        print(f"{'ok:  ' if moved else 'FAIL:'} the reference cell carries shear and moves")
-        if not moved:
-            failures.append("a reference cell at rest")
-    print("all checks passed" if not failures else f"{len(failures)} check(s) failed: {failures}")
-    return 1 if failures else 0
+        n, m = len(ref["step"]), len(stiff["step"])
+        check(failures, n == m and n >= 10, f"the same rows ({n} and {m})")
+        if n != m:
+            return finish(failures)
+        for col, power in SCALE.items():
+            want = ref[col] * tau ** power
+            worst = float(np.max(np.abs(stiff[col] - want) / np.maximum(np.abs(want), 1e-300)))
+            check(failures, worst < RTOL, f"{col} scales by tau^{power}: largest relative difference {worst:.2e}")
+        check(failures, np.max(np.abs(ref["shear"])) > 0 and np.max(ref["vslab"]) > 0,
+              "the reference cell carries shear and moves")
+    return finish(failures)
 
 
 if __name__ == "__main__":
