@@ -141,8 +141,18 @@ def error_bars(rows, y):
 
 
 def series_label(row, by):
-    parts = [f"{k} {row[k]}" for k in by if row.get(k) not in (None, "", "0", "lattice")]
+    parts = [f"{k} {value_text(row[k])}" for k in by if row.get(k) not in (None, "", "0", "lattice")]
     return ", ".join(parts) or "lattice"
+
+
+def value_text(value):
+    """A table's value as a legend shows it: as written (1e4, 0.5), but a number given with more
+    digits than a legend can hold (a sweep's 5/sqrt(10) = 1.5811388300841898) to 4 of them."""
+    try:
+        number = float(value)
+    except ValueError:
+        return value
+    return f"{number:.4g}" if len(value) > 8 else value
 
 
 def ensemble(args):

@@ -64,3 +64,12 @@ def test_matches_on_one_row():
     assert table.matches(row, [])
     assert table.matches(row, [("a", "2,1"), ("b", "")])
     assert not table.matches(row, [("a", "1"), ("b", "x")])
+
+
+def test_legend_values_keep_their_form_unless_too_long():
+    from grancohesive import figures
+    row = {"vfr": "1.5811388300841898", "p": "1e4", "packing": "poured", "NZ": "4", "jitter": ""}
+    assert figures.series_label(row, ["vfr", "p", "packing", "NZ", "jitter"]) == \
+        "vfr 1.581, p 1e4, packing poured, NZ 4"
+    assert figures.value_text("0.005") == "0.005"
+    assert figures.value_text("123456789") == "1.235e+08"
