@@ -5,7 +5,9 @@ Library:  events(t, s), summary(t, s), fit_friction(p, tau), load_wall(path),
 CLI:
   tools/stickslip.py RUN.wall.dat [...]          one summary line per file (--json for JSON)
   tools/stickslip.py --table DIR [...] [-o CSV]  a sweep's runs (tools/sweep folders) as CSV
-                                                 (smoothing scaled by sqrt(mass) of each run)
+                                                 (smoothing scaled by sqrt(mass) of each run;
+                                                 settle_rest, settle_steps, settle_ke: how
+                                                 near rest the shear started, from the log)
   tools/stickslip.py --ensemble DIR|FILE [...] [-o CSV]
                       runs that differ only in `seed` grouped: per-seed values and, for each
                       quantity Q, Q (the mean over seeds), Q_se (its standard error, sd / sqrt(n),
@@ -33,6 +35,7 @@ import glob
 import json
 import math
 import os
+import re
 import sys
 
 import numpy as np
@@ -209,14 +212,46 @@ def run_table(folders, drop, tmin, smooth=0.1):
             # springs carry (or dt too large), the run's numbers are not the model's
             # in any part of the run: a resumed run (tools/sweep) keeps the logs of its earlier
             # parts as log.lammps.1, .2, ...
-            row["overlap_warned"] = 0
-            for log in glob.glob(os.path.join(sub, "log.lammps*")):
-                with open(log, errors="replace") as f:
-                    row["overlap_warned"] |= int("exceeds overlap/warn" in f.read())
+            logs = read_logs(sub)
+            row["overlap_warned"] = int("exceeds overlap/warn" in logs)
+            row["settle_rest"], row["settle_steps"], row["settle_ke"] = settle_of(sub, logs, params)
             wallclock = open(os.path.join(sub, "done")).read().split()[0]
             row["wallclock_s"] = float(wallclock)
             rows.append(row)
     return rows
+
+
+def read_logs(folder):
+    """The text of a run's LAMMPS logs: a resumed run (tools/sweep) keeps the logs of its
+    earlier parts as log.lammps.1, .2, ..."""
+    text = ""
+    for log in sorted(glob.glob(os.path.join(folder, "log.lammps*"))):
+        with open(log, errors="replace") as f:
+            text += f.read()
+    return text
+
+
+# "settled under p = 1e4: at rest after 281000 steps (kinetic energy 9.4e-05 per mobile disc, mean
+# over the last 1000 steps, ...", or at the cap: "settled under p = 1e4 for 500000 steps, kinetic
+# energy 0.0014 per mobile disc, ..."
+SETTLED = re.compile(r"^in\.shearcell: settled under p = [^:\s]+(: at rest after| for) (\d+) steps,? \(?"
+                     r"kinetic energy (\S+) per mobile", re.MULTILINE)
+
+
+def settle_of(folder, logs, params):
+    """How the cell settled under its load, from the deck's line in the log: at rest (1, or 0:
+    stopped at the cap), after how many steps, and its kinetic energy per mobile disc (the mean
+    over the last 1000 steps at rest, the last value at the cap): how near rest the shear
+    started.  A run from a settled cell (fromcell, doc/checkpoints.md) reports the settle of
+    the run that saved it.  NaN where no log says."""
+    found = SETTLED.search(logs)
+    if not found and params.get("fromcell"):
+        source = os.path.dirname(os.path.join(folder, params["fromcell"]))
+        if os.path.realpath(source) != os.path.realpath(folder):
+            found = SETTLED.search(read_logs(source))
+    if not found:
+        return float("nan"), float("nan"), float("nan")
+    return int(found.group(1) != " for"), int(found.group(2)), float(found.group(3))
 
 
 # the quantities ensemble() averages over seeds

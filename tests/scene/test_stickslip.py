@@ -3,6 +3,7 @@
 import csv
 import io
 import json
+import math
 import os
 import subprocess
 import sys
@@ -143,9 +144,23 @@ class SweepTable(unittest.TestCase):
             os.makedirs(os.path.join(top, "unfinished"))        # no done marker: skipped
             open(os.path.join(top, "unloaded", "log.lammps"), "w").write(
                 "WARNING: Pair gran/hooke/cohesive: overlap 0.5 of atoms 5 and 4 exceeds overlap/warn 0.25\n")
+            # the settle, in the log of the run or, from a settled cell, of the run that saved it
+            open(os.path.join(top, "p1e4", "log.lammps"), "w").write(
+                "in.shearcell: settled under p = 1e4 for 273000 steps, kinetic energy 8.5e-05 per mobile disc, "
+                "top row at y = 46.7\n")
+            self.make_run(top, "fromcell", "1e4", 46.7, 1e4)
+            with open(os.path.join(top, "fromcell", "params.json"), "w") as f:
+                json.dump({"p": "1e4", "vfr": "0.5", "fromcell": "../p1e4/run.settled.restart"}, f)
+            open(os.path.join(top, "risen", "log.lammps"), "w").write(
+                "in.shearcell: settled under p = 1e4: at rest after 28000 steps (kinetic energy 9.4e-05 per mobile "
+                "disc, mean over the last 1000 steps, below restke = 1e-4; settle = 500000 at most), top row at y = 46.7\n")
             rows = {r["run"].split("/")[-1]: r for r in stickslip.run_table([top], 0.3, 0.0)}
         self.assertEqual([rows[n]["overlap_warned"] for n in ("p1e4", "thrown", "unloaded", "resumed")], [0, 0, 1, 1])
-        self.assertEqual(sorted(rows), ["dilated", "p1e4", "resumed", "risen", "thrown", "unloaded"])
+        self.assertEqual(sorted(rows), ["dilated", "fromcell", "p1e4", "resumed", "risen", "thrown", "unloaded"])
+        self.assertEqual([rows[n]["settle_steps"] for n in ("p1e4", "fromcell", "risen")], [273000, 273000, 28000])
+        self.assertEqual([rows[n]["settle_ke"] for n in ("p1e4", "fromcell", "risen")], [8.5e-5, 8.5e-5, 9.4e-5])
+        self.assertEqual([rows[n]["settle_rest"] for n in ("p1e4", "fromcell", "risen")], [0, 0, 1])
+        self.assertTrue(math.isnan(rows["thrown"]["settle_ke"]))
         self.assertEqual([rows[n]["cell_ok"] for n in ("p1e4", "thrown", "unloaded", "risen", "dilated")],
                          [1, 0, 0, 0, 1])
         self.assertAlmostEqual(rows["p1e4"]["period"], 3.0, delta=0.05)
