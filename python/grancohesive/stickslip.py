@@ -8,6 +8,10 @@ CLI:
                                                  (smoothing scaled by sqrt(mass) of each run;
                                                  settle_rest, settle_steps, settle_ke: how
                                                  near rest the shear started, from the log)
+                      --skip-travel D: each run analysed from where its top has travelled D
+                      (t = D / vfr), past the loading; spread_ratio (the spread that sets the
+                      slip threshold over the record against over its second half) above 2
+                      is warned of: the loading sets the threshold, smaller slips are missed
   tools/stickslip.py --ensemble DIR|FILE [...] [-o CSV]
                       runs that differ only in `seed` grouped: per-seed values and, for each
                       quantity Q, Q (the mean over seeds), Q_se (its standard error, sd / sqrt(n),
@@ -103,6 +107,24 @@ def events(t, s, drop=0.3, smooth=0.1, floor=0.05):
     return found
 
 
+def spread_ratio(t, s, smooth=0.1):
+    """The spread that events() scales its threshold by (95th minus 5th percentile of the
+    smoothed signal), over the whole signal against over its second half.  About 1 for a
+    signal in its steady stick-slip; well above 1 where the loading or a slow hardening at the
+    start widens it (a large cell's stress rises for tens of r of travel): then the threshold
+    is too high for the steady slips, and fewer, larger ones are counted."""
+    m = smoothed(np.asarray(t, float), np.asarray(s, float), smooth)
+    late = m[len(m) // 2:]
+    if len(late) < 2:
+        return float("nan")
+    whole, half = np.percentile(m, 95) - np.percentile(m, 5), np.percentile(late, 95) - np.percentile(late, 5)
+    return float(whole / half) if half > 0 else float("nan")
+
+
+# a spread_ratio above this: the start of the record sets the slip threshold (the CLI warns)
+TRANSIENT_RATIO = 2.0
+
+
 def summary(t, s, drop=0.3, tmin=0.0, normal=None, smooth=0.1):
     """Critical stress, period, drop and the mean over whole cycles (between the first and
     the last event after tmin); NaN where fewer than two events leave nothing to measure."""
@@ -111,7 +133,7 @@ def summary(t, s, drop=0.3, tmin=0.0, normal=None, smooth=0.1):
     t, s = t[keep], s[keep]
     ev = events(t, s, drop, smooth)
     nan = float("nan")
-    out = {"events": len(ev), "first": ev[0][0] if ev else nan, "critical": nan, "critical_sd": nan, "period": nan,
+    out = {"spread_ratio": spread_ratio(t, s, smooth), "events": len(ev), "first": ev[0][0] if ev else nan, "critical": nan, "critical_sd": nan, "period": nan,
            "period_sd": nan, "drop": nan, "drop_sd": nan, "mean": nan, "cycles": 0,
            "mean_all": float(np.mean(s)) if len(s) else nan, "normal_mean": nan}
     if ev:
@@ -172,8 +194,10 @@ def fit_friction(p, tau, se=None):
             "chi2": chi2}
 
 
-def run_table(folders, drop, tmin, smooth=0.1):
-    """One row per tools/sweep run folder holding run.wall.dat and params.json."""
+def run_table(folders, drop, tmin, smooth=0.1, skip_travel=0.0):
+    """One row per tools/sweep run folder holding run.wall.dat and params.json; with
+    skip_travel, each run's analysis starts once its top has travelled that far (at t =
+    skip_travel / vfr, or tmin if later): the same stretch of the shear at every v_fr."""
     rows = []
     for top in folders:
         subs = [top] if os.path.exists(os.path.join(top, "run.wall.dat")) else \
@@ -189,7 +213,9 @@ def run_table(folders, drop, tmin, smooth=0.1):
             row = {"run": os.path.relpath(sub, os.path.dirname(top.rstrip("/")) or "."),
                    "_params": list(params)}
             row.update(params)
-            row.update(summary(d["time"], d["shear"], drop, tmin, d.get("normal"), width))
+            start = max(tmin, skip_travel / float(params["vfr"])) if skip_travel else tmin
+            row["tmin"] = start
+            row.update(summary(d["time"], d["shear"], drop, start, d.get("normal"), width))
             # the slab is still a cell on the wall: at the end the top row is less than a
             # diameter, or 10 % of the cell's height, above its start (it hops up at slips and
             # comes back; a tall poured packing dilates while it shears, by 4 to 7 r at 5041
@@ -256,7 +282,7 @@ def settle_of(folder, logs, params):
 
 # the quantities ensemble() averages over seeds
 ENSEMBLE_KEYS = ("events", "first", "critical", "period", "drop", "mean", "mean_all", "normal_mean",
-                 "cycles", "rise", "slab_v")
+                 "cycles", "rise", "slab_v", "spread_ratio")
 
 
 def mean_se(values):
@@ -280,6 +306,7 @@ def ensemble(rows, keys=ENSEMBLE_KEYS, seed="seed"):
     parameters) that differ only in `seed` (and in PROVENANCE); one row per group with its
     parameters, `seeds` (the seeds, ;-separated), `runs`, `cells_ok` (how many of them kept
     their slab on the wall), `overlap_warned` (how many had the style's overlap warning),
+    `tmin` (where the analysis started, the latest over the seeds),
     N (NT^2, times NZ in 3D: dim 3, or NZ given without dim; where NT is a parameter) and for
     each quantity Q of keys:
     Q (mean over the seeds), Q_se, Q_n (finite values), Q_values (per seed, ;-separated)."""
@@ -301,6 +328,8 @@ def ensemble(rows, keys=ENSEMBLE_KEYS, seed="seed"):
         g["seeds"] = ";".join(str(r.get(seed, "")) for r in members)
         g["cells_ok"] = sum(int(r.get("cell_ok", 1)) for r in members)
         g["overlap_warned"] = sum(int(r.get("overlap_warned", 0)) for r in members)
+        if "tmin" in members[0]:    # where the analysis started (--skip-travel: the same for the group)
+            g["tmin"] = max(float(r["tmin"]) for r in members)
         for k in keys:
             vals = [float(r.get(k, "nan")) for r in members]
             g[k], g[k + "_se"], g[k + "_n"] = mean_se(vals)
@@ -371,6 +400,9 @@ def parser():
     ap.add_argument("--drop", type=float, default=0.3, help="event threshold, fraction of the spread")
     ap.add_argument("--smooth", type=float, default=0.1, help="smoothing width (time units)")
     ap.add_argument("--tmin", type=float, default=0.0, help="ignore times before this")
+    ap.add_argument("--skip-travel", type=float, default=0.0, metavar="D",
+                    help="--table, --ensemble of sweep folders: ignore each run's times before its top "
+                         "has travelled D (t < D / vfr), past the loading")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--table", action="store_true", help="files are sweep folders: write CSV")
     ap.add_argument("-o", "--output", help="CSV file for --table (default stdout)")
@@ -449,16 +481,25 @@ def write_table(args):
     if args.ensemble and args.files and all(os.path.isfile(f) for f in args.files):
         rows = file_rows(args.files, args.drop, args.tmin, args.smooth)
     else:
-        rows = run_table(args.files, args.drop, args.tmin, args.smooth)
+        rows = run_table(args.files, args.drop, args.tmin, args.smooth, args.skip_travel)
     if not rows:
         print("no finished runs found", file=sys.stderr)
         return 1
+    for r in rows:
+        warn_transient(r["run"], r["spread_ratio"])
     if args.ensemble:
         rows = ensemble(rows)
         for g in rows:    # per-seed values and the means on stderr, the CSV on stdout or -o
             show_group(g)
     write_csv(rows, args.output)
     return 0
+
+
+def warn_transient(name, ratio):
+    if ratio > TRANSIENT_RATIO:
+        print(f"WARNING: {name}: the shear stress spreads {ratio:.3g} times as wide over the record as over its "
+              "second half: the loading at its start sets the slip threshold, so smaller slips are not counted "
+              "(--tmin T or --skip-travel D start the analysis after it)", file=sys.stderr)
 
 
 def show_summaries(args):
@@ -474,6 +515,7 @@ def show_summaries(args):
                   f"(sd {res['critical_sd']:.2g}), period {res['period']:.4g} "
                   f"(sd {res['period_sd']:.2g}), drop {res['drop']:.4g}, mean over "
                   f"{res['cycles']} cycles {res['mean']:.4g}")
+        warn_transient(path, res["spread_ratio"])
         if res["events"] == 0:
             status = 2
     return status

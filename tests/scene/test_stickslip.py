@@ -116,6 +116,49 @@ class Fit(unittest.TestCase):
         self.assertAlmostEqual(res["b"], 2.0, places=9)
 
 
+class LoadingTransient(unittest.TestCase):
+    """A long loading ramp before the stick-slip widens the spread that scales the slip
+    threshold: spread_ratio says so, and starting after the ramp counts the slips."""
+
+    def signal(self):
+        t, s = sawtooth(period=1.0, crit=1e4, drop=1.5e3, t_end=40.0)
+        ramp = t < 10.0
+        s[ramp] = 1e4 * t[ramp] / 10.0     # 10 time units from 0 to the level of the slips
+        return t, s
+
+    def test_ramp_hides_slips(self):
+        t, s = self.signal()
+        whole, after = stickslip.summary(t, s), stickslip.summary(t, s, tmin=10.0)
+        self.assertGreater(whole["spread_ratio"], stickslip.TRANSIENT_RATIO)
+        self.assertLess(after["spread_ratio"], 1.2)
+        self.assertLess(whole["events"], 5)           # the threshold is 0.3 of the ramp's height
+        self.assertEqual(after["events"], 29)         # one slip per period, at t = 11 to 39
+        self.assertAlmostEqual(after["period"], 1.0, delta=0.02)
+
+    def test_skip_travel_and_warning(self):
+        t, s = self.signal()
+        with scratch() as top:
+            for name, vfr in (("fast", "5"), ("slow", "0.5")):
+                folder = os.path.join(top, name)
+                os.makedirs(folder)
+                tt = t * 5.0 / float(vfr)      # the same travel at both velocities
+                np.savetxt(os.path.join(folder, "run.wall.dat"),
+                           np.column_stack([np.round(tt / 1e-4), tt, s, 0 * tt + 1e4, 0 * tt, 0 * tt + 46.7]))
+                json.dump({"p": "1e4", "vfr": vfr}, open(os.path.join(folder, "params.json"), "w"))
+                open(os.path.join(folder, "done"), "w").write("1.0 s wall clock\n")
+            rows = {r["run"].split("/")[-1]: r for r in stickslip.run_table([top], 0.3, 0.0, skip_travel=50.0)}
+            plain = {r["run"].split("/")[-1]: r for r in stickslip.run_table([top], 0.3, 0.0)}
+            out = subprocess.run([sys.executable, os.path.join(TOOLS, "stickslip.py"), "--table", top],
+                                 capture_output=True, text=True)
+        self.assertEqual([rows[n]["tmin"] for n in ("fast", "slow")], [10.0, 100.0])
+        self.assertEqual([rows[n]["events"] for n in ("fast", "slow")], [29, 29])
+        self.assertAlmostEqual(rows["slow"]["period"], 10.0, delta=0.2)
+        self.assertLess(plain["fast"]["events"], 5)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertEqual(out.stderr.count("WARNING: "), 2, out.stderr)
+        self.assertIn("--skip-travel D", out.stderr)
+
+
 class SweepTable(unittest.TestCase):
     """run_table reads tools/sweep folders and flags runs whose slab left the wall."""
 
