@@ -133,8 +133,8 @@ def summary(t, s, drop=0.3, tmin=0.0, normal=None, smooth=0.1):
     t, s = t[keep], s[keep]
     ev = events(t, s, drop, smooth)
     nan = float("nan")
-    out = {"spread_ratio": spread_ratio(t, s, smooth), "events": len(ev), "first": ev[0][0] if ev else nan, "critical": nan, "critical_sd": nan, "period": nan,
-           "period_sd": nan, "drop": nan, "drop_sd": nan, "mean": nan, "cycles": 0,
+    out = {"spread_ratio": spread_ratio(t, s, smooth), "events": len(ev), "first": ev[0][0] if ev else nan,
+           "critical": nan, "critical_sd": nan, "period": nan, "period_sd": nan, "drop": nan, "drop_sd": nan, "mean": nan, "cycles": 0,
            "mean_all": float(np.mean(s)) if len(s) else nan, "normal_mean": nan}
     if ev:
         peaks = np.array([e[1] for e in ev])
@@ -213,7 +213,7 @@ def run_table(folders, drop, tmin, smooth=0.1, skip_travel=0.0):
             row = {"run": os.path.relpath(sub, os.path.dirname(top.rstrip("/")) or "."),
                    "_params": list(params)}
             row.update(params)
-            start = max(tmin, skip_travel / float(params["vfr"])) if skip_travel else tmin
+            start = max(tmin, skip_travel / run_vfr(sub, params)) if skip_travel else tmin
             row["tmin"] = start
             row.update(summary(d["time"], d["shear"], drop, start, d.get("normal"), width))
             # the slab is still a cell on the wall: at the end the top row is less than a
@@ -245,6 +245,15 @@ def run_table(folders, drop, tmin, smooth=0.1, skip_travel=0.0):
             row["wallclock_s"] = float(wallclock)
             rows.append(row)
     return rows
+
+
+def run_vfr(folder, params):
+    """The run's top velocity, for --skip-travel: a run that does not move its top has no travel."""
+    vfr = float(params.get("vfr", "nan"))
+    if not vfr > 0:
+        raise ValueError(f"{folder}: --skip-travel needs the run's vfr > 0 (params.json: vfr = "
+                         f"{params.get('vfr', 'not set')})")
+    return vfr
 
 
 def read_logs(folder):
@@ -394,13 +403,20 @@ def fmt(x):
     return f"{x:.4g}" if isinstance(x, float) else str(x)
 
 
+def non_negative(text):
+    value = float(text)
+    if not value >= 0:
+        raise argparse.ArgumentTypeError(f"{text}: must be a travel >= 0")
+    return value
+
+
 def parser():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("files", nargs="*")
     ap.add_argument("--drop", type=float, default=0.3, help="event threshold, fraction of the spread")
     ap.add_argument("--smooth", type=float, default=0.1, help="smoothing width (time units)")
     ap.add_argument("--tmin", type=float, default=0.0, help="ignore times before this")
-    ap.add_argument("--skip-travel", type=float, default=0.0, metavar="D",
+    ap.add_argument("--skip-travel", type=non_negative, default=0.0, metavar="D",
                     help="--table, --ensemble of sweep folders: ignore each run's times before its top "
                          "has travelled D (t < D / vfr), past the loading")
     ap.add_argument("--json", action="store_true")
@@ -479,9 +495,15 @@ def show_group(g):
 def write_table(args):
     """--table and --ensemble: the CSV of the runs (or of their ensembles) on stdout or -o."""
     if args.ensemble and args.files and all(os.path.isfile(f) for f in args.files):
+        if args.skip_travel:
+            raise SystemExit("stickslip: --skip-travel needs sweep folders (the vfr of each run is in its "
+                             "params.json); for wall.dat files give --tmin T")
         rows = file_rows(args.files, args.drop, args.tmin, args.smooth)
     else:
-        rows = run_table(args.files, args.drop, args.tmin, args.smooth, args.skip_travel)
+        try:
+            rows = run_table(args.files, args.drop, args.tmin, args.smooth, args.skip_travel)
+        except ValueError as err:
+            raise SystemExit(f"stickslip: {err}")
     if not rows:
         print("no finished runs found", file=sys.stderr)
         return 1
@@ -504,6 +526,9 @@ def warn_transient(name, ratio):
 
 def show_summaries(args):
     """wall.dat files: the slips of each; exit code 2 if one has none."""
+    if args.skip_travel:
+        raise SystemExit("stickslip: --skip-travel needs sweep folders (--table, --ensemble DIR): a wall.dat file "
+                         "has no vfr; give --tmin T")
     status = 0
     for path in args.files:
         d = load_wall(path)

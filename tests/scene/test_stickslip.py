@@ -158,6 +158,25 @@ class LoadingTransient(unittest.TestCase):
         self.assertEqual(out.stderr.count("WARNING: "), 2, out.stderr)
         self.assertIn("--skip-travel D", out.stderr)
 
+    def test_skip_travel_refusals(self):
+        t, s = self.signal()
+        with scratch() as top:
+            folder = os.path.join(top, "still")
+            os.makedirs(folder)
+            wall = os.path.join(folder, "run.wall.dat")
+            np.savetxt(wall, np.column_stack([np.round(t / 1e-4), t, s, 0 * t + 1e4, 0 * t, 0 * t + 46.7]))
+            json.dump({"p": "1e4", "vfr": "0"}, open(os.path.join(folder, "params.json"), "w"))
+            open(os.path.join(folder, "done"), "w").write("1.0 s wall clock\n")
+            tool = [sys.executable, os.path.join(TOOLS, "stickslip.py")]
+            runs = [subprocess.run(tool + args, capture_output=True, text=True) for args in
+                    (["--table", top, "--skip-travel", "5"], [wall, "--skip-travel", "5"],
+                     ["--ensemble", wall, "--skip-travel", "5"], ["--table", top, "--skip-travel", "-1"])]
+        self.assertIn("--skip-travel needs the run's vfr > 0 (params.json: vfr = 0)", runs[0].stderr)
+        self.assertIn("a wall.dat file has no vfr; give --tmin T", runs[1].stderr)
+        self.assertIn("for wall.dat files give --tmin T", runs[2].stderr)
+        self.assertIn("-1: must be a travel >= 0", runs[3].stderr)
+        self.assertTrue(all(r.returncode != 0 for r in runs))
+
 
 class SweepTable(unittest.TestCase):
     """run_table reads tools/sweep folders and flags runs whose slab left the wall."""
