@@ -134,7 +134,8 @@ def summary(t, s, drop=0.3, tmin=0.0, normal=None, smooth=0.1):
     ev = events(t, s, drop, smooth)
     nan = float("nan")
     out = {"spread_ratio": spread_ratio(t, s, smooth), "events": len(ev), "first": ev[0][0] if ev else nan,
-           "critical": nan, "critical_sd": nan, "period": nan, "period_sd": nan, "drop": nan, "drop_sd": nan, "mean": nan, "cycles": 0,
+           "critical": nan, "critical_sd": nan, "period": nan, "period_sd": nan, "drop": nan, "drop_sd": nan,
+           "mean": nan, "cycles": 0,
            "mean_all": float(np.mean(s)) if len(s) else nan, "normal_mean": nan}
     if ev:
         peaks = np.array([e[1] for e in ev])

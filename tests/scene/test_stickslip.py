@@ -215,7 +215,8 @@ class SweepTable(unittest.TestCase):
                 json.dump({"p": "1e4", "vfr": "0.5", "fromcell": "../p1e4/run.settled.restart"}, f)
             open(os.path.join(top, "risen", "log.lammps"), "w").write(
                 "in.shearcell: settled under p = 1e4: at rest after 28000 steps (kinetic energy 9.4e-05 per mobile "
-                "disc, mean over the last 1000 steps, below restke = 1e-4; settle = 500000 at most), top row at y = 46.7\n")
+                "disc, mean over the last 1000 steps, below restke = 1e-4; settle = 500000 at most), "
+                "top row at y = 46.7\n")
             rows = {r["run"].split("/")[-1]: r for r in stickslip.run_table([top], 0.3, 0.0)}
         self.assertEqual([rows[n]["overlap_warned"] for n in ("p1e4", "thrown", "unloaded", "resumed")], [0, 0, 1, 1])
         self.assertEqual(sorted(rows), ["dilated", "fromcell", "p1e4", "resumed", "risen", "thrown", "unloaded"])
