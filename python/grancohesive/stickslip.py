@@ -77,7 +77,7 @@ def events(t, s, drop=0.3, smooth=0.1, floor=0.05):
     if len(s) < 3:
         return []
     m = smoothed(t, s, smooth)
-    hi, lo = np.percentile(m, 95), np.percentile(m, 5)
+    hi, lo = band(m)
     # a fall must also exceed `floor` of the stress level: noise on steady sliding is no slip
     thr = max(drop * (hi - lo), floor * max(abs(hi), abs(lo)))
     if thr <= 0:
@@ -107,6 +107,11 @@ def events(t, s, drop=0.3, smooth=0.1, floor=0.05):
     return found
 
 
+def band(m):
+    """The 95th and the 5th percentile of a smoothed signal: its spread scales the slip threshold."""
+    return np.percentile(m, 95), np.percentile(m, 5)
+
+
 def spread_ratio(t, s, smooth=0.1):
     """The spread that events() scales its threshold by (95th minus 5th percentile of the
     smoothed signal), over the whole signal against over its second half.  About 1 for a
@@ -117,8 +122,8 @@ def spread_ratio(t, s, smooth=0.1):
     late = m[len(m) // 2:]
     if len(late) < 2:
         return float("nan")
-    whole, half = np.percentile(m, 95) - np.percentile(m, 5), np.percentile(late, 95) - np.percentile(late, 5)
-    return float(whole / half) if half > 0 else float("nan")
+    (hi, lo), (late_hi, late_lo) = band(m), band(late)
+    return float((hi - lo) / (late_hi - late_lo)) if late_hi > late_lo else float("nan")
 
 
 # a spread_ratio above this: the start of the record sets the slip threshold (the CLI warns)
@@ -496,9 +501,6 @@ def show_group(g):
 def write_table(args):
     """--table and --ensemble: the CSV of the runs (or of their ensembles) on stdout or -o."""
     if args.ensemble and args.files and all(os.path.isfile(f) for f in args.files):
-        if args.skip_travel:
-            raise SystemExit("stickslip: --skip-travel needs sweep folders (the vfr of each run is in its "
-                             "params.json); for wall.dat files give --tmin T")
         rows = file_rows(args.files, args.drop, args.tmin, args.smooth)
     else:
         try:
@@ -527,9 +529,6 @@ def warn_transient(name, ratio):
 
 def show_summaries(args):
     """wall.dat files: the slips of each; exit code 2 if one has none."""
-    if args.skip_travel:
-        raise SystemExit("stickslip: --skip-travel needs sweep folders (--table, --ensemble DIR): a wall.dat file "
-                         "has no vfr; give --tmin T")
     status = 0
     for path in args.files:
         d = load_wall(path)
@@ -556,6 +555,9 @@ def main():
         return show_fit(args)
     if args.power:
         return show_power(args)
+    if args.skip_travel and (not (args.table or args.ensemble) or all(os.path.isfile(f) for f in args.files)):
+        ap.error("--skip-travel needs sweep folders (--table, --ensemble DIR): a wall.dat file has no vfr; "
+                 "give --tmin T")
     if args.table or args.ensemble:
         return write_table(args)
     if not args.files:

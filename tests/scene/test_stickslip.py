@@ -126,6 +126,15 @@ class LoadingTransient(unittest.TestCase):
         s[ramp] = 1e4 * t[ramp] / 10.0     # 10 time units from 0 to the level of the slips
         return t, s
 
+    def write_run(self, folder, t, s, vfr):
+        """a tools/sweep run folder with this shear stress and top velocity"""
+        os.makedirs(folder)
+        np.savetxt(os.path.join(folder, "run.wall.dat"),
+                   np.column_stack([np.round(t / 1e-4), t, s, 0 * t + 1e4, 0 * t, 0 * t + 46.7]))
+        json.dump({"p": "1e4", "vfr": vfr}, open(os.path.join(folder, "params.json"), "w"))
+        open(os.path.join(folder, "done"), "w").write("1.0 s wall clock\n")
+        return os.path.join(folder, "run.wall.dat")
+
     def test_ramp_hides_slips(self):
         t, s = self.signal()
         whole, after = stickslip.summary(t, s), stickslip.summary(t, s, tmin=10.0)
@@ -139,13 +148,7 @@ class LoadingTransient(unittest.TestCase):
         t, s = self.signal()
         with scratch() as top:
             for name, vfr in (("fast", "5"), ("slow", "0.5")):
-                folder = os.path.join(top, name)
-                os.makedirs(folder)
-                tt = t * 5.0 / float(vfr)      # the same travel at both velocities
-                np.savetxt(os.path.join(folder, "run.wall.dat"),
-                           np.column_stack([np.round(tt / 1e-4), tt, s, 0 * tt + 1e4, 0 * tt, 0 * tt + 46.7]))
-                json.dump({"p": "1e4", "vfr": vfr}, open(os.path.join(folder, "params.json"), "w"))
-                open(os.path.join(folder, "done"), "w").write("1.0 s wall clock\n")
+                self.write_run(os.path.join(top, name), t * 5.0 / float(vfr), s, vfr)   # the same travel
             rows = {r["run"].split("/")[-1]: r for r in stickslip.run_table([top], 0.3, 0.0, skip_travel=50.0)}
             plain = {r["run"].split("/")[-1]: r for r in stickslip.run_table([top], 0.3, 0.0)}
             out = subprocess.run([sys.executable, os.path.join(TOOLS, "stickslip.py"), "--table", top],
@@ -161,19 +164,14 @@ class LoadingTransient(unittest.TestCase):
     def test_skip_travel_refusals(self):
         t, s = self.signal()
         with scratch() as top:
-            folder = os.path.join(top, "still")
-            os.makedirs(folder)
-            wall = os.path.join(folder, "run.wall.dat")
-            np.savetxt(wall, np.column_stack([np.round(t / 1e-4), t, s, 0 * t + 1e4, 0 * t, 0 * t + 46.7]))
-            json.dump({"p": "1e4", "vfr": "0"}, open(os.path.join(folder, "params.json"), "w"))
-            open(os.path.join(folder, "done"), "w").write("1.0 s wall clock\n")
+            wall = self.write_run(os.path.join(top, "still"), t, s, "0")
             tool = [sys.executable, os.path.join(TOOLS, "stickslip.py")]
             runs = [subprocess.run(tool + args, capture_output=True, text=True) for args in
                     (["--table", top, "--skip-travel", "5"], [wall, "--skip-travel", "5"],
                      ["--ensemble", wall, "--skip-travel", "5"], ["--table", top, "--skip-travel", "-1"])]
         self.assertIn("--skip-travel needs the run's vfr > 0 (params.json: vfr = 0)", runs[0].stderr)
         self.assertIn("a wall.dat file has no vfr; give --tmin T", runs[1].stderr)
-        self.assertIn("for wall.dat files give --tmin T", runs[2].stderr)
+        self.assertIn("a wall.dat file has no vfr; give --tmin T", runs[2].stderr)
         self.assertIn("-1: must be a travel >= 0", runs[3].stderr)
         self.assertTrue(all(r.returncode != 0 for r in runs))
 
